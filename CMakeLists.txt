@@ -1,0 +1,80 @@
+cmake_minimum_required(VERSION 3.25)
+project(coagulum VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(COAGULUM_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(COAGULUM_OPENMP "Use OpenMP" ON)
+option(COAGULUM_TESTS "Build the tests" ON)
+
+if(COAGULUM_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+add_compile_options(-Wall -Wextra -Wpedantic -Wno-missing-field-initializers)
+
+find_package(Eigen3 3.4 REQUIRED CONFIG)
+find_package(yaml-cpp 0.7 REQUIRED CONFIG)
+find_package(Boost 1.74 REQUIRED CONFIG COMPONENTS graph)
+find_package(fmt REQUIRED CONFIG)
+find_package(spdlog 1.10 REQUIRED CONFIG)
+find_package(CLI11 2.1 REQUIRED CONFIG)
+find_package(SUNDIALS 6.4 REQUIRED CONFIG COMPONENTS cvode arkode nvecserial sunnonlinsolfixedpoint)
+set(HDF5_PREFER_PARALLEL OFF)
+find_package(HDF5 REQUIRED COMPONENTS C CXX)
+if(HDF5_IS_PARALLEL)
+  message(FATAL_ERROR "coagulum needs the serial HDF5 (libhdf5-dev), found a parallel one")
+endif()
+if(COAGULUM_OPENMP)
+  find_package(OpenMP REQUIRED)
+endif()
+
+# The core: framework and built-in plug-ins in one shared library, so that the
+# plug-ins' self-registration runs when it loads and out-of-tree plug-ins link
+# against the very registry the program uses.
+file(GLOB COAGULUM_FRAMEWORK_SOURCES CONFIGURE_DEPENDS framework/*.cpp)
+list(FILTER COAGULUM_FRAMEWORK_SOURCES EXCLUDE REGEX ".*/main\\.cpp$")
+file(GLOB COAGULUM_PLUGIN_SOURCES CONFIGURE_DEPENDS plugins/*.cpp)
+add_library(coagulum_core SHARED ${COAGULUM_FRAMEWORK_SOURCES} ${COAGULUM_PLUGIN_SOURCES})
+target_include_directories(coagulum_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(coagulum_core PUBLIC COAGULUM_VERSION="${PROJECT_VERSION}")
+target_link_libraries(coagulum_core PUBLIC Eigen3::Eigen yaml-cpp spdlog::spdlog fmt::fmt
+  Boost::graph Boost::headers ${CMAKE_DL_LIBS}
+  PRIVATE SUNDIALS::cvode SUNDIALS::arkode SUNDIALS::nvecserial SUNDIALS::sunnonlinsolfixedpoint
+  hdf5::hdf5 hdf5::hdf5_cpp)
+if(COAGULUM_OPENMP)
+  target_link_libraries(coagulum_core PUBLIC OpenMP::OpenMP_CXX)
+endif()
+
+add_executable(coagulum framework/main.cpp)
+target_link_libraries(coagulum PRIVATE coagulum_core CLI11::CLI11)
+
+if(COAGULUM_TESTS)
+  enable_testing()
+  find_package(doctest 2.4 REQUIRED CONFIG)
+  include(doctest)
+  # An out-of-tree plug-in, built like a user would build one.
+  add_library(example_force MODULE examples/example_force/example_force.cpp)
+  target_link_libraries(example_force PRIVATE coagulum_core)
+  set_target_properties(example_force PROPERTIES PREFIX "lib" OUTPUT_NAME "example_force")
+  add_library(duplicate_vdw MODULE tests/plugins/duplicate_vdw.cpp)
+  target_link_libraries(duplicate_vdw PRIVATE coagulum_core)
+  set_target_properties(duplicate_vdw PROPERTIES PREFIX "lib")
+
+  file(GLOB COAGULUM_TEST_SOURCES CONFIGURE_DEPENDS tests/*.cpp)
+  add_executable(coagulum_tests ${COAGULUM_TEST_SOURCES})
+  target_link_libraries(coagulum_tests PRIVATE coagulum_core doctest::doctest)
+  target_compile_definitions(coagulum_tests PRIVATE
+    COAGULUM_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
+    COAGULUM_EXAMPLE_PLUGIN="$<TARGET_FILE:example_force>"
+    COAGULUM_DUPLICATE_PLUGIN="$<TARGET_FILE:duplicate_vdw>"
+    COAGULUM_EXE="$<TARGET_FILE:coagulum>")
+  add_dependencies(coagulum_tests example_force duplicate_vdw coagulum)
+  doctest_discover_tests(coagulum_tests WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
+endif()

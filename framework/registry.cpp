@@ -1,0 +1,92 @@
+#include "framework/registry.hpp"
+
+#include <dlfcn.h>
+#include <fmt/format.h>
+
+#include <filesystem>
+
+#include "framework/error.hpp"
+
+namespace coagulum {
+
+const char* kind_name(PluginKind k) {
+  switch (k) {
+    case PluginKind::normal: return "pair (non-contact normal)";
+    case PluginKind::contact: return "pair (contact model)";
+    case PluginKind::contact_term: return "pair (contact sub-model)";
+    case PluginKind::wall: return "wall";
+    case PluginKind::particle: return "particle (fluid)";
+    case PluginKind::domain: return "domain";
+    case PluginKind::integrator: return "integrator";
+  }
+  return "?";
+}
+
+Registry& Registry::global() {
+  static Registry r;
+  return r;
+}
+
+void Registry::insert(PluginInfo info, std::any factory) {
+  auto it = entries_.find(info.name);
+  if (it != entries_.end())
+    throw Error(fmt::format("plug-in name '{}' from {} is already registered (by {})", info.name,
+                            origin_, it->second.info.origin));
+  info.origin = origin_;
+  const std::string name = info.name;
+  entries_.emplace(name, Entry{std::move(info), std::move(factory)});
+}
+
+const PluginInfo* Registry::find(const std::string& name) const {
+  auto it = entries_.find(name);
+  return it == entries_.end() ? nullptr : &it->second.info;
+}
+
+std::vector<const PluginInfo*> Registry::all() const {
+  std::vector<const PluginInfo*> v;
+  for (const auto& [name, e] : entries_) v.push_back(&e.info);
+  return v;
+}
+
+const std::any& Registry::factory(const std::string& name, PluginKind kind) const {
+  auto it = entries_.find(name);
+  if (it == entries_.end()) throw Error(fmt::format("no plug-in named '{}' is registered", name));
+  if (it->second.info.kind != kind)
+    throw Error(fmt::format("plug-in '{}' is a {} plug-in, not a {} one", name,
+                            kind_name(it->second.info.kind), kind_name(kind)));
+  return it->second.factory;
+}
+
+std::vector<std::string> Registry::take_deferred_errors() {
+  auto v = std::move(deferred_);
+  deferred_.clear();
+  return v;
+}
+
+void Registry::load_library(const std::string& path) {
+  std::error_code ec;
+  const std::string canonical = std::filesystem::weakly_canonical(path, ec).string();
+  for (const auto& l : loaded_)
+    if (l == canonical) return;
+  const std::size_t before = entries_.size();
+  origin_ = path;
+  deferred_.clear();
+  void* handle = dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);
+  origin_ = "built-in";
+  if (!handle) {
+    const char* why = dlerror();
+    throw Error(fmt::format("plug-in library '{}' could not be loaded: {}", path,
+                            why ? why : "unknown reason"));
+  }
+  auto errors = take_deferred_errors();
+  if (!errors.empty()) {
+    std::string msg = fmt::format("plug-in library '{}' was rejected:", path);
+    for (const auto& e : errors) msg += "\n  " + e;
+    throw Error(msg);
+  }
+  if (entries_.size() == before)
+    throw Error(fmt::format("plug-in library '{}' loaded but registered no plug-in", path));
+  loaded_.push_back(canonical);
+}
+
+}  // namespace coagulum

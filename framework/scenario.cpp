@@ -1,0 +1,400 @@
+#include "framework/scenario.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+#include "framework/error.hpp"
+#include "framework/registry.hpp"
+
+namespace coagulum {
+
+bool Scenario::has_interaction(const std::string& name) const {
+  return std::any_of(interactions.begin(), interactions.end(),
+                     [&](const auto& p) { return p.first == name; });
+}
+
+const Params& Scenario::interaction(const std::string& name) const {
+  for (const auto& [n, p] : interactions)
+    if (n == name) return p;
+  throw Error(fmt::format("internal: scenario has no interaction '{}'", name));
+}
+
+Schema run_schema() {
+  Schema s;
+  s.params = {positive("t_end", "s", 1e-6, "simulated time to reach"),
+              positive("sample_dt", "s", 4e-10, "sampling interval")};
+  return s;
+}
+
+namespace {
+
+const char* node_type(const YAML::Node& n) {
+  switch (n.Type()) {
+    case YAML::NodeType::Map: return "a mapping";
+    case YAML::NodeType::Sequence: return "a list";
+    case YAML::NodeType::Scalar: return "a scalar";
+    case YAML::NodeType::Null: return "nothing";
+    default: return "an undefined value";
+  }
+}
+
+std::string join(const std::vector<std::string>& v) {
+  std::string s;
+  for (const auto& x : v) s += (s.empty() ? "" : ", ") + x;
+  return s;
+}
+
+class Validator {
+ public:
+  Validator(std::string source, std::set<std::string> overridden)
+      : source_(std::move(source)), overridden_(std::move(overridden)) {}
+
+  std::string where(const YAML::Node& n, const std::string& path) const {
+    for (const auto& o : overridden_)
+      if (path == o || path.rfind(o + ".", 0) == 0) return fmt::format("--set {}", o);
+    if (n.IsDefined() && !n.Mark().is_null())
+      return fmt::format("{}:{}:{}", source_, n.Mark().line + 1, n.Mark().column + 1);
+    return source_;
+  }
+  void error(const YAML::Node& n, const std::string& path, const std::string& msg) {
+    errors_.push_back(fmt::format("{}: {}: {}", where(n, path), path, msg));
+  }
+  const std::vector<std::string>& errors() const { return errors_; }
+
+  // Checks a mapping against a schema; fills defaults; records the resolved values.
+  Params section(const YAML::Node& node, const std::string& path, const Schema& schema,
+                 YAML::Node resolved, const std::set<std::string>& skip = {}) {
+    Params out;
+    if (node.IsDefined() && !node.IsNull() && !node.IsMap()) {
+      error(node, path, fmt::format("expected a mapping of keys, got {}", node_type(node)));
+      return out;
+    }
+    std::set<std::string> seen;
+    if (node.IsMap())
+      for (const auto& kv : node) {
+        const std::string key = kv.first.as<std::string>();
+        const std::string kpath = path + "." + key;
+        const YAML::Node& v = kv.second;
+        seen.insert(key);
+        if (skip.count(key)) continue;
+        if (const ParamSpec* spec = schema.find(key)) {
+          if (!v.IsScalar()) {
+            error(v, kpath,
+                  fmt::format("expected a number ({}), got {}", spec->unit, node_type(v)));
+            continue;
+          }
+          double x;
+          try {
+            x = v.as<double>();
+          } catch (const YAML::Exception&) {
+            error(v, kpath,
+                  fmt::format("expected a number ({}), got '{}'", spec->unit, v.Scalar()));
+            continue;
+          }
+          if (!spec->in_range(x)) {
+            error(v, kpath,
+                  fmt::format("{} is out of range: expected {}{} in {} ({})", v.Scalar(),
+                              spec->integer ? "an integer " : "", spec->unit, spec->range_text(),
+                              spec->doc));
+            continue;
+          }
+          out.set(key, x);
+          resolved[key] = x;
+        } else if (auto it = schema.strings.find(key); it != schema.strings.end()) {
+          if (!v.IsScalar()) {
+            error(v, kpath, fmt::format("expected a name, got {}", node_type(v)));
+            continue;
+          }
+          const auto& allowed = it->second;
+          if (!allowed.empty() &&
+              std::find(allowed.begin(), allowed.end(), v.Scalar()) == allowed.end()) {
+            error(v, kpath, fmt::format("'{}' is not one of: {}", v.Scalar(), join(allowed)));
+            continue;
+          }
+          out.set_str(key, v.Scalar());
+          resolved[key] = v.Scalar();
+        } else {
+          std::vector<std::string> known;
+          for (const auto& p : schema.params) known.push_back(p.name);
+          for (const auto& [k, _] : schema.strings) known.push_back(k);
+          for (const auto& k : skip) known.push_back(k);
+          error(
+              kv.first, kpath,
+              fmt::format("unknown key '{}'; expected {}", key,
+                          known.empty() ? std::string("no keys here") : "one of: " + join(known)));
+        }
+      }
+    for (const auto& p : schema.params) {
+      if (seen.count(p.name)) continue;
+      if (p.required())
+        error(node, path + "." + p.name,
+              fmt::format("missing required key '{}' ({}, {})", p.name, p.unit, p.doc));
+      else if (p.default_value) {
+        out.set(p.name, *p.default_value);
+        resolved[p.name] = *p.default_value;
+      }
+    }
+    return out;
+  }
+
+  // The plug-in that `path.kind` names, which must be of the given kind.
+  const PluginInfo* kind(const YAML::Node& node, const std::string& path, PluginKind want) {
+    if (!node.IsMap()) {
+      error(node, path, fmt::format("expected a mapping with a 'kind', got {}", node_type(node)));
+      return nullptr;
+    }
+    const YAML::Node k = node["kind"];
+    if (!k.IsDefined()) {
+      error(node, path + ".kind",
+            fmt::format("missing required key 'kind' (one of: {})", names(want)));
+      return nullptr;
+    }
+    if (!k.IsScalar()) {
+      error(k, path + ".kind", fmt::format("expected a name, got {}", node_type(k)));
+      return nullptr;
+    }
+    const PluginInfo* info = Registry::global().find(k.Scalar());
+    if (!info || info->kind != want) {
+      error(
+          k, path + ".kind",
+          fmt::format("unknown {} '{}'; registered: {}", kind_name(want), k.Scalar(), names(want)));
+      return nullptr;
+    }
+    return info;
+  }
+
+  static std::string names(PluginKind want) {
+    std::vector<std::string> v;
+    for (const PluginInfo* p : Registry::global().all())
+      if (p->kind == want) v.push_back(p->name);
+    return join(v);
+  }
+
+ private:
+  std::string source_;
+  std::set<std::string> overridden_;
+  std::vector<std::string> errors_;
+};
+
+// Applies `a.b.c=value` to the tree; the value is parsed as YAML.
+void apply_override(YAML::Node& root, const std::string& o) {
+  const auto eq = o.find('=');
+  if (eq == std::string::npos || eq == 0)
+    throw Error(fmt::format("--set {}: expected KEY.PATH=VALUE", o));
+  const std::string path = o.substr(0, eq);
+  YAML::Node value;
+  try {
+    value = YAML::Load(o.substr(eq + 1));
+  } catch (const YAML::Exception& e) {
+    throw Error(fmt::format("--set {}: the value is not valid YAML: {}", o, e.msg));
+  }
+  std::vector<std::string> keys;
+  std::stringstream ss(path);
+  for (std::string k; std::getline(ss, k, '.');) {
+    if (k.empty()) throw Error(fmt::format("--set {}: empty key in '{}'", o, path));
+    keys.push_back(k);
+  }
+  YAML::Node cur;
+  cur.reset(root);
+  for (std::size_t i = 0; i + 1 < keys.size(); ++i) {
+    YAML::Node next = cur[keys[i]];
+    if (next.IsDefined() && !next.IsNull() && !next.IsMap())
+      throw Error(fmt::format("--set {}: '{}' is not a mapping in the scenario", o, keys[i]));
+    if (!next.IsDefined() || next.IsNull()) cur[keys[i]] = YAML::Node(YAML::NodeType::Map);
+    YAML::Node child = cur[keys[i]];
+    cur.reset(child);
+  }
+  cur[keys.back()] = value;
+}
+
+}  // namespace
+
+const char* builtin_scenario_text() {
+  return R"(scenario: two_particles
+seed: 7
+material: { R_p: 50e-9, rho_p: 1050, E: 40e6, nu: 0.2, gamma: 3e-3 }
+fluid:    { eta_F: 1.0e-3, T: 298.15, eps_r: 78.5 }
+domain:   { kind: free, h0: 250e-9, Pe: 10 }
+interactions:
+  vdw:    { A_H: 1.3e-20, h_cut: 200e-9 }
+  edl:    { psi0: -0.040, kappa_inv: 1e-9, h_cut: 30e-9 }
+  jkr_shifted: {}
+  normal_dissipation: { alpha_f: 0.34 }
+integrator: { kind: verlet, dt: 1e-11 }
+run:      { t_end: 1.0e-6, sample_dt: 1e-8 }
+)";
+}
+
+Scenario load_scenario(const std::string& path, const std::vector<std::string>& overrides) {
+  std::ifstream in(path);
+  if (!in) throw Error(fmt::format("{}: cannot open the scenario file", path));
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return parse_scenario(ss.str(), path, overrides);
+}
+
+Scenario parse_scenario(const std::string& text, const std::string& source,
+                        const std::vector<std::string>& overrides) {
+  YAML::Node root;
+  try {
+    root = YAML::Load(text);
+  } catch (const YAML::ParserException& e) {
+    throw Error(fmt::format("{}:{}:{}: YAML syntax error: {}", source, e.mark.line + 1,
+                            e.mark.column + 1, e.msg));
+  }
+  if (!root.IsMap())
+    throw Error(fmt::format("{}: expected a mapping of sections at the top, got {}", source,
+                            node_type(root)));
+  std::set<std::string> overridden;
+  for (const auto& o : overrides) {
+    apply_override(root, o);
+    overridden.insert(o.substr(0, o.find('=')));
+  }
+
+  Validator v(source, overridden);
+  Scenario sc;
+  sc.source = source;
+  YAML::Node res(YAML::NodeType::Map);
+
+  const std::set<std::string> sections = {"scenario",   "seed",   "material",
+                                          "fluid",      "domain", "interactions",
+                                          "integrator", "run",    "plugins"};
+  for (const auto& kv : root) {
+    const std::string key = kv.first.as<std::string>();
+    if (!sections.count(key))
+      v.error(kv.first, key,
+              fmt::format("unknown section '{}'; expected one of: scenario, seed, material, fluid, "
+                          "domain, interactions, integrator, run, plugins",
+                          key));
+  }
+
+  // Out-of-tree plug-ins first, so that the names they register are known.
+  if (const YAML::Node libs = root["plugins"]; libs.IsDefined() && !libs.IsNull()) {
+    if (!libs.IsSequence()) {
+      v.error(libs, "plugins",
+              fmt::format("expected a list of library paths, got {}", node_type(libs)));
+    } else {
+      const auto base = std::filesystem::path(source).parent_path();
+      for (std::size_t k = 0; k < libs.size(); ++k) {
+        const std::string kpath = fmt::format("plugins[{}]", k);
+        if (!libs[k].IsScalar()) {
+          v.error(libs[k], kpath, "expected a library path");
+          continue;
+        }
+        std::filesystem::path lib = libs[k].Scalar();
+        if (lib.is_relative() && !base.empty() && !std::filesystem::exists(lib)) lib = base / lib;
+        try {
+          Registry::global().load_library(lib.string());
+          sc.plugin_libraries.push_back(lib.string());
+        } catch (const Error& e) {
+          v.error(libs[k], kpath, e.what());
+        }
+      }
+      res["plugins"] = libs;
+    }
+  }
+
+  if (const YAML::Node n = root["scenario"]; !n.IsDefined())
+    v.error(root, "scenario", "missing required key 'scenario' (the scenario's name)");
+  else if (!n.IsScalar())
+    v.error(n, "scenario", fmt::format("expected a name, got {}", node_type(n)));
+  else
+    sc.name = n.Scalar();
+  res["scenario"] = sc.name;
+
+  if (const YAML::Node n = root["seed"]; n.IsDefined()) {
+    try {
+      const long long s = n.as<long long>();
+      if (s < 0) throw YAML::Exception(YAML::Mark::null_mark(), "negative");
+      sc.seed = static_cast<std::uint64_t>(s);
+    } catch (const YAML::Exception&) {
+      v.error(n, "seed",
+              fmt::format("expected a non-negative integer, got '{}'",
+                          n.IsScalar() ? n.Scalar() : node_type(n)));
+    }
+  }
+  res["seed"] = sc.seed;
+
+  res["material"] = YAML::Node(YAML::NodeType::Map);
+  res["fluid"] = YAML::Node(YAML::NodeType::Map);
+  sc.material = v.section(root["material"], "material", Medium::material_schema(), res["material"]);
+  sc.fluid = v.section(root["fluid"], "fluid", Medium::fluid_schema(), res["fluid"]);
+
+  if (const YAML::Node d = root["domain"]; !d.IsDefined()) {
+    v.error(root, "domain", "missing required section 'domain' (with a 'kind')");
+  } else if (const PluginInfo* info = v.kind(d, "domain", PluginKind::domain)) {
+    sc.domain_kind = info->name;
+    res["domain"] = YAML::Node(YAML::NodeType::Map);
+    res["domain"]["kind"] = info->name;
+    sc.domain = v.section(d, "domain", info->schema, res["domain"], {"kind"});
+  }
+
+  if (const YAML::Node in = root["interactions"]; !in.IsDefined()) {
+    v.error(root, "interactions",
+            "missing required section 'interactions' (the force plug-ins; {} for none)");
+  } else if (!in.IsNull() && !in.IsMap()) {
+    v.error(in, "interactions",
+            fmt::format("expected a mapping of plug-in names, got {}", node_type(in)));
+  } else {
+    res["interactions"] = YAML::Node(YAML::NodeType::Map);
+    int contact_models = 0;
+    if (in.IsMap())
+      for (const auto& kv : in) {
+        const std::string name = kv.first.as<std::string>();
+        const std::string path = "interactions." + name;
+        const PluginInfo* info = Registry::global().find(name);
+        if (!info || info->kind == PluginKind::domain || info->kind == PluginKind::integrator) {
+          std::vector<std::string> known;
+          for (const PluginInfo* p : Registry::global().all())
+            if (p->kind != PluginKind::domain && p->kind != PluginKind::integrator)
+              known.push_back(p->name);
+          v.error(
+              kv.first, path,
+              fmt::format("unknown interaction plug-in '{}'; registered: {}", name, join(known)));
+          continue;
+        }
+        if (info->kind == PluginKind::contact && ++contact_models > 1)
+          v.error(kv.first, path, "a scene takes one contact model");
+        res["interactions"][name] = YAML::Node(YAML::NodeType::Map);
+        sc.interactions.emplace_back(
+            name, v.section(kv.second, path, info->schema, res["interactions"][name]));
+      }
+    for (const auto& [name, _] : sc.interactions)
+      for (const auto& need : Registry::global().find(name)->requires_plugins)
+        if (!sc.has_interaction(need))
+          v.error(in, "interactions." + name,
+                  fmt::format("'{}' acts in contact and needs '{}' in the same scene", name, need));
+  }
+
+  if (const YAML::Node it = root["integrator"]; !it.IsDefined()) {
+    sc.integrator_kind = "verlet";
+    sc.integrator = Params::defaults(Registry::global().find("verlet")->schema);
+    res["integrator"]["kind"] = "verlet";
+    for (const auto& [k, x] : sc.integrator.values()) res["integrator"][k] = x;
+  } else if (const PluginInfo* info = v.kind(it, "integrator", PluginKind::integrator)) {
+    sc.integrator_kind = info->name;
+    res["integrator"] = YAML::Node(YAML::NodeType::Map);
+    res["integrator"]["kind"] = info->name;
+    sc.integrator = v.section(it, "integrator", info->schema, res["integrator"], {"kind"});
+  }
+
+  res["run"] = YAML::Node(YAML::NodeType::Map);
+  sc.run = v.section(root["run"], "run", run_schema(), res["run"]);
+
+  if (!v.errors().empty()) {
+    std::string msg = fmt::format("{}: the scenario is not valid ({} problem{}):", source,
+                                  v.errors().size(), v.errors().size() == 1 ? "" : "s");
+    for (const auto& e : v.errors()) msg += "\n  " + e;
+    throw Error(msg);
+  }
+  sc.medium = Medium::from(sc.material, sc.fluid);
+  sc.resolved = res;
+  return sc;
+}
+
+}  // namespace coagulum

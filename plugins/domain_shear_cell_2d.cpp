@@ -1,0 +1,108 @@
+// shear_cell_2d: periodic in x, walls at y = 0 (fixed) and y = L/2 (moving),
+// linear shear flow with zero velocity at y = R_p (MODEL.md §2).
+#include <fmt/format.h>
+
+#include <cmath>
+#include <random>
+#include <vector>
+
+#include "framework/domain.hpp"
+#include "framework/error.hpp"
+#include "framework/registry.hpp"
+
+namespace coagulum {
+namespace {
+
+class ShearCell2d final : public Domain {
+ public:
+  ShearCell2d(const Params& p, const Medium& m)
+      : L_(p["L"]), H_(0.5 * p["L"]), phi_(p["phi"]), G_(p["G"]), min_gap_(p["min_gap"]), m_(m) {
+    if (H_ < 2 * (m.R_p + min_gap_))
+      throw Error(
+          fmt::format("L = {:g} m leaves no room for a particle of radius {:g} m", L_, m.R_p));
+  }
+
+  std::size_t count() const {
+    return static_cast<std::size_t>(std::llround(phi_ * L_ * H_ / (pi * m_.R_p * m_.R_p)));
+  }
+
+  // Random sequential addition on a cell grid, no two surfaces closer than
+  // min_gap, none closer to a wall than min_gap.
+  void initialize(State& s, std::uint64_t seed) const override {
+    const std::size_t n = count();
+    const double R = m_.R_p, d_min = 2 * R + min_gap_;
+    const double y_lo = R + min_gap_, y_hi = H_ - R - min_gap_;
+    const int nx = std::max(1, static_cast<int>(L_ / d_min));
+    const int ny = std::max(1, static_cast<int>(H_ / d_min));
+    const double cx = L_ / nx, cy = H_ / ny;
+    std::vector<std::vector<std::uint32_t>> cells(static_cast<std::size_t>(nx * ny));
+    std::mt19937_64 rng(seed);
+    std::uniform_real_distribution<double> ux(0, L_), uy(y_lo, y_hi);
+    s.resize(n);
+    s.t = 0;
+    const std::uint64_t max_attempts = 2000 * static_cast<std::uint64_t>(n) + 100000;
+    std::uint64_t attempts = 0;
+    for (std::size_t k = 0; k < n;) {
+      if (++attempts > max_attempts)
+        throw Error(fmt::format(
+            "random placement reached only phi = {:.4f} ({} of {} particles) after {} attempts; "
+            "phi = {:g} is beyond what random sequential addition reaches here (about 0.5)",
+            k * pi * R * R / (L_ * H_), k, n, max_attempts, phi_));
+      const double x = ux(rng), y = uy(rng);
+      const int ix = std::min(nx - 1, static_cast<int>(x / cx));
+      const int iy = std::min(ny - 1, static_cast<int>(y / cy));
+      bool ok = true;
+      for (int ddy = -1; ddy <= 1 && ok; ++ddy) {
+        const int jy = iy + ddy;
+        if (jy < 0 || jy >= ny) continue;
+        for (int ddx = -1; ddx <= 1 && ok; ++ddx) {
+          const int jx = ((ix + ddx) % nx + nx) % nx;
+          for (std::uint32_t q : cells[static_cast<std::size_t>(jy * nx + jx)]) {
+            double dx = s.x[q] - x;
+            dx -= L_ * std::nearbyint(dx / L_);
+            const double dy = s.y[q] - y;
+            if (dx * dx + dy * dy < d_min * d_min) {
+              ok = false;
+              break;
+            }
+          }
+        }
+      }
+      if (!ok) continue;
+      s.x[k] = x;
+      s.y[k] = y;
+      fluid_velocity(x, y, s.vx[k], s.vy[k]);
+      s.omega[k] = fluid_rotation();
+      cells[static_cast<std::size_t>(iy * nx + ix)].push_back(static_cast<std::uint32_t>(k));
+      ++k;
+    }
+  }
+  bool periodic_x() const override { return true; }
+  double Lx() const override { return L_; }
+  std::vector<Wall> walls() const override {
+    return {{0.0, +1, 0.0}, {H_, -1, G_ * (H_ - 2 * m_.R_p)}};
+  }
+  void fluid_velocity(double, double y, double& ux, double& uy) const override {
+    ux = G_ * (y - m_.R_p);
+    uy = 0;
+  }
+  double fluid_rotation() const override { return -0.5 * G_; }
+  double shear_rate() const override { return G_; }
+  double area() const override { return L_ * H_; }
+
+ private:
+  double L_, H_, phi_, G_, min_gap_;
+  Medium m_;
+};
+
+const Registrar<Domain> registrar{
+    {"shear_cell_2d",
+     "periodic in x, walls at y = 0 and y = L/2, linear shear flow (MODEL.md §2)",
+     {{positive("L", "m", 12.5e-6, "domain length; the domain is L x L/2"),
+       ranged("phi", "-", 0.40, 0.0, 0.6, "area fraction of particles"),
+       non_negative("G", "s^-1", 6.4e4, "shear rate"),
+       non_negative("min_gap", "m", 1e-9, "least surface gap at placement")}}},
+    [](const Params& p, const Medium& m) { return std::make_unique<ShearCell2d>(p, m); }};
+
+}  // namespace
+}  // namespace coagulum

@@ -1,0 +1,25 @@
+// fluid_torque: viscous torque relative to the fluid's local rotation (eq 6).
+#include "framework/registry.hpp"
+
+namespace coagulum {
+namespace {
+
+class FluidTorque final : public ParticleTerm {
+ public:
+  FluidTorque(const Params&, const Medium& m) : c_(pi * m.eta_F * 8 * m.R_p * m.R_p * m.R_p) {}
+  // eq 6: M = pi eta_F (2 R_p)^3 (omega_F/2 - Omega).
+  void add(const ParticleSample& p, double&, double&, double& torque) const override {
+    torque += c_ * (p.fluid_rotation - p.omega);
+  }
+  double rotational_coefficient() const override { return c_; }
+
+ private:
+  double c_;
+};
+
+const Registrar<ParticleTerm> registrar{
+    {"fluid_torque", "viscous torque relative to the fluid's rotation (eq 6)", {}},
+    [](const Params& p, const Medium& m) { return std::make_unique<FluidTorque>(p, m); }};
+
+}  // namespace
+}  // namespace coagulum

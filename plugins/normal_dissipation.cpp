@@ -1,0 +1,49 @@
+// normal_dissipation: viscous damping of the normal relative velocity in
+// contact (eqs 16-19), eta_N = alpha_f (m* k_N)^(1/2) with k_N = 4/3 E* a (§5).
+#include <cmath>
+
+#include "framework/error.hpp"
+#include "framework/registry.hpp"
+
+namespace coagulum {
+namespace {
+
+// Tsuji's fit of alpha against the restitution coefficient e (§5).
+double tsuji_alpha(double e) {
+  const double c[] = {1.2728, -4.2783, 11.087, -22.348, 27.467, -18.022, 4.8218};
+  double a = 0, p = 1;
+  for (double ck : c) {
+    a += ck * p;
+    p *= e;
+  }
+  return a;
+}
+
+class NormalDissipation final : public ContactTerm {
+ public:
+  NormalDissipation(const Params& p, const Medium&) {
+    if (p.has("restitution") && p.has("alpha_f"))
+      throw Error("give alpha_f or restitution, not both");
+    alpha_ = p.has("restitution") ? tsuji_alpha(p["restitution"]) : p.get("alpha_f", 0.34);
+  }
+  void add(const ContactGeom& g, const ContactConstants& c, const PairKinematics& k, const double*,
+           PairForce& out) const override {
+    out.Fn += alpha_ * std::sqrt(c.m_star * g.k_N) * k.vn;  // eq 18-19
+  }
+
+ private:
+  double alpha_ = 0;
+};
+
+const Registrar<ContactTerm> registrar{
+    {"normal_dissipation",
+     "viscous normal damping in contact, eta_N = alpha_f sqrt(m* k_N) (eqs 16-19)",
+     {{optional_ranged("alpha_f", "-", 0.0, 1e3,
+                       "damping coefficient; 0.34 when neither key is given"),
+       optional_ranged("restitution", "-", 0.0, 1.0,
+                       "alternative to alpha_f: restitution coefficient, via Tsuji's fit")}},
+     {"jkr_shifted"}},
+    [](const Params& p, const Medium& m) { return std::make_unique<NormalDissipation>(p, m); }};
+
+}  // namespace
+}  // namespace coagulum
