@@ -19,10 +19,16 @@ class Verlet final : public Integrator {
   void advance_to(Scene& scene, double t_target) override {
     State& s = scene.state;
     if (!primed_ || rate_.size() != scene.history.size()) prime(scene);
-    while (s.t < t_target) {
-      // A remainder within round-off of a full step is taken as that step.
-      const bool last = t_target - s.t <= dt_ * (1 + 1e-9);
-      const double dt = last ? t_target - s.t : dt_;
+    if (t_target <= s.t) return;
+    // Steps of exactly dt_ from the current time; the last one ends on t_target
+    // (a remainder within 1e-6 dt_ of a full step is merged into it).
+    const double t0 = s.t;
+    const auto n =
+        std::max<long long>(1, static_cast<long long>(std::ceil((t_target - t0) / dt_ - 1e-6)));
+    for (long long k = 1; k <= n; ++k) {
+      const bool last = k == n;
+      const double t_new = last ? t_target : t0 + static_cast<double>(k) * dt_;
+      const double dt = t_new - s.t;
       const double h = 0.5 * dt;
       s.vx += h * f_.fx / m_;
       s.vy += h * f_.fy / m_;
@@ -30,7 +36,7 @@ class Verlet final : public Integrator {
       s.x += dt * s.vx;
       s.y += dt * s.vy;
       for (std::size_t k = 0; k < rate_.size(); ++k) scene.history[k] += dt * rate_[k];
-      s.t = last ? t_target : s.t + dt;
+      s.t = t_new;
       scene.end_step();
       rate_.resize(scene.history.size());
       scene.compute(s, scene.history.data(), f_, rate_.data());
