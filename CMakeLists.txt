@@ -67,14 +67,21 @@ if(COAGULUM_TESTS)
   target_link_libraries(duplicate_vdw PRIVATE coagulum_core)
   set_target_properties(duplicate_vdw PROPERTIES PREFIX "lib")
 
-  file(GLOB COAGULUM_TEST_SOURCES CONFIGURE_DEPENDS tests/*.cpp)
-  add_executable(coagulum_tests ${COAGULUM_TEST_SOURCES})
-  target_link_libraries(coagulum_tests PRIVATE coagulum_core doctest::doctest)
-  target_compile_definitions(coagulum_tests PRIVATE
-    COAGULUM_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
-    COAGULUM_EXAMPLE_PLUGIN="$<TARGET_FILE:example_force>"
-    COAGULUM_DUPLICATE_PLUGIN="$<TARGET_FILE:duplicate_vdw>"
-    COAGULUM_EXE="$<TARGET_FILE:coagulum>")
-  add_dependencies(coagulum_tests example_force duplicate_vdw coagulum)
-  doctest_discover_tests(coagulum_tests WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
+  # One executable per test file (tests/test_*.cpp), every doctest case its own
+  # CTest entry.
+  add_library(coagulum_test_main OBJECT tests/main.cpp)
+  target_link_libraries(coagulum_test_main PUBLIC doctest::doctest)
+  file(GLOB COAGULUM_TEST_SOURCES CONFIGURE_DEPENDS tests/test_*.cpp)
+  foreach(src ${COAGULUM_TEST_SOURCES})
+    get_filename_component(name ${src} NAME_WE)
+    add_executable(${name} ${src} $<TARGET_OBJECTS:coagulum_test_main>)
+    target_link_libraries(${name} PRIVATE coagulum_core doctest::doctest)
+    target_compile_definitions(${name} PRIVATE
+      COAGULUM_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
+      COAGULUM_EXAMPLE_PLUGIN="$<TARGET_FILE:example_force>"
+      COAGULUM_DUPLICATE_PLUGIN="$<TARGET_FILE:duplicate_vdw>"
+      COAGULUM_EXE="$<TARGET_FILE:coagulum>")
+    add_dependencies(${name} example_force duplicate_vdw coagulum)
+    doctest_discover_tests(${name} WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
+  endforeach()
 endif()
