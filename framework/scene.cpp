@@ -29,6 +29,10 @@ Scene::Scene(Medium medium, std::unique_ptr<Domain> domain, std::unique_ptr<Norm
     history_offsets_.push_back(history_size_);
     history_size_ += t->history_size();
   }
+  // Skin 0.2 R_p: at G = 6.4e4 s^-1 and dt = 1e-10 s the fastest particle needs
+  // over a hundred steps to cross half of it.
+  const double r_cut = 2 * medium_.R_p + std::max(profile_->range(), profile_->h_x());
+  neighbors_.configure(r_cut, 0.2 * medium_.R_p, domain_->periodic_x(), domain_->Lx());
 }
 
 std::unique_ptr<Scene> Scene::build(const Scenario& sc, bool place) {
@@ -97,14 +101,16 @@ void Scene::separation(const State& s, std::size_t i, std::size_t j, double& dx,
   }
 }
 
-// Every pair whose centre distance is below 2 R_p + range.
+// Every pair whose centre distance is below 2 R_p + range (range at most the
+// profile's range).
 template <class Visit>
 void Scene::for_each_pair(const State& s, double range, Visit&& visit) const {
-  const std::size_t n = s.size();
+  neighbors_.ensure(s);
   const double r_max = 2 * medium_.R_p + range;
   const double r2_max = r_max * r_max;
-  for (std::size_t i = 0; i < n; ++i)
-    for (std::size_t j = i + 1; j < n; ++j) {
+  for (std::size_t i = 0; i < neighbors_.rows(); ++i)
+    for (const std::uint32_t* p = neighbors_.begin(i); p != neighbors_.end(i); ++p) {
+      const std::size_t j = *p;
       double dx, dy;
       separation(s, i, j, dx, dy);
       const double r2 = dx * dx + dy * dy;

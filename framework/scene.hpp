@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "framework/domain.hpp"
+#include "framework/neighbors.hpp"
 #include "framework/profile.hpp"
 #include "framework/state.hpp"
 #include "framework/terms.hpp"
@@ -74,6 +75,7 @@ class Scene {
   void rhs(double t, const double* y, double* ydot) const;
 
   std::uint64_t rhs_evaluations() const { return rhs_evaluations_; }
+  const NeighborList& neighbors() const { return neighbors_; }
 
   // Separation vector from i to j under the domain's periodicity.
   void separation(const State& s, std::size_t i, std::size_t j, double& dx, double& dy) const;
@@ -97,6 +99,7 @@ class Scene {
   std::vector<Contact> contacts_;
   double mass_ = 0, inertia_ = 0;
   mutable std::uint64_t rhs_evaluations_ = 0;
+  mutable NeighborList neighbors_;  // rebuilt lazily for whatever state is evaluated
 };
 
 }  // namespace coagulum

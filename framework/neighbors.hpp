@@ -1,0 +1,38 @@
+#pragma once
+// Neighbour search: a Verlet list with a skin, built from a cell grid, minimum
+// image along a periodic x. Rebuilt when some particle has moved more than half
+// the skin since the last build.
+#include <cstdint>
+#include <vector>
+
+#include "framework/state.hpp"
+
+namespace coagulum {
+
+class NeighborList {
+ public:
+  // r_cut: the largest centre distance at which a pair interacts.
+  void configure(double r_cut, double skin, bool periodic_x, double Lx);
+  bool stale(const State& s) const;
+  void build(const State& s);
+  void ensure(const State& s) {
+    if (stale(s)) build(s);
+  }
+
+  // Pairs (i < j) within r_cut + skin at the last build, as CSR rows.
+  std::size_t rows() const { return start_.empty() ? 0 : start_.size() - 1; }
+  const std::uint32_t* begin(std::size_t i) const { return list_.data() + start_[i]; }
+  const std::uint32_t* end(std::size_t i) const { return list_.data() + start_[i + 1]; }
+  std::size_t pairs() const { return list_.size(); }
+  std::uint64_t builds() const { return builds_; }
+
+ private:
+  double r_cut_ = 0, skin_ = 0, Lx_ = 0;
+  bool periodic_ = false;
+  Eigen::ArrayXd x0_, y0_;
+  std::vector<std::size_t> start_;
+  std::vector<std::uint32_t> list_;
+  std::uint64_t builds_ = 0;
+};
+
+}  // namespace coagulum
