@@ -166,9 +166,6 @@ void Scene::compute(const State& s, const double* hist, Forces& f, double* hist_
   const ContactModel* cm = profile_->contact();
   const double h_x = profile_->h_x();
   const double R2 = 2 * medium_.R_p;
-  std::unordered_map<std::uint64_t, std::size_t> index;
-  if (cm && history_size_ > 0)
-    for (const Contact& c : contacts_) index.emplace(pair_key(c.i, c.j), c.offset);
   std::vector<double> zeros(static_cast<std::size_t>(history_size_), 0.0);
 
   for_each_pair(s, profile_->range(),
@@ -186,8 +183,8 @@ void Scene::compute(const State& s, const double* hist, Forces& f, double* hist_
                     const double* hp = zeros.data();
                     double* rp = nullptr;
                     if (history_size_ > 0) {
-                      auto it = index.find(pair_key(i, j));
-                      if (it != index.end()) {
+                      auto it = contact_index_.find(pair_key(i, j));
+                      if (it != contact_index_.end()) {
                         hp = hist + it->second;
                         if (hist_rate) rp = hist_rate + it->second;
                       }
@@ -247,6 +244,8 @@ bool Scene::end_step() {
   if (now.size() != contacts_.size()) changed = true;
   contacts_ = std::move(now);
   history = std::move(hist);
+  contact_index_.clear();
+  for (const Contact& c : contacts_) contact_index_.emplace(pair_key(c.i, c.j), c.offset);
   return changed;
 }
 

@@ -2,6 +2,7 @@
 #include <cstdint>
 #include <memory>
 #include <string>
+#include <unordered_map>
 #include <vector>
 
 #include "framework/domain.hpp"
@@ -49,6 +50,7 @@ class Scene {
   const std::vector<std::unique_ptr<ParticleTerm>>& particle_terms() const {
     return particle_terms_;
   }
+  const std::vector<std::unique_ptr<WallTerm>>& wall_terms() const { return wall_terms_; }
   bool has_pair_terms() const { return profile_->has_noncontact() || profile_->contact(); }
 
   State state;
@@ -97,6 +99,7 @@ class Scene {
   std::vector<Wall> walls_;
   int history_size_ = 0;
   std::vector<Contact> contacts_;
+  std::unordered_map<std::uint64_t, std::size_t> contact_index_;  // (i << 32 | j) -> offset
   double mass_ = 0, inertia_ = 0;
   mutable std::uint64_t rhs_evaluations_ = 0;
   mutable NeighborList neighbors_;  // rebuilt lazily for whatever state is evaluated
