@@ -5,6 +5,9 @@
 #include <algorithm>
 #include <cmath>
 #include <unordered_map>
+#ifdef _OPENMP
+#include <omp.h>
+#endif
 
 #include "framework/error.hpp"
 #include "framework/registry.hpp"
@@ -29,6 +32,10 @@ Scene::Scene(Medium medium, std::unique_ptr<Domain> domain, std::unique_ptr<Norm
     history_offsets_.push_back(history_size_);
     history_size_ += t->history_size();
   }
+  if (history_size_ > kMaxHistory)
+    throw Error(fmt::format(
+        "the contact terms need {} history values per contact; at most {} are supported",
+        history_size_, kMaxHistory));
   // Skin 0.2 R_p: at G = 6.4e4 s^-1 and dt = 1e-10 s the fastest particle needs
   // over a hundred steps to cross half of it.
   const double r_cut = 2 * medium_.R_p + std::max(profile_->range(), profile_->h_x());
@@ -163,52 +170,90 @@ void Scene::compute(const State& s, const double* hist, Forces& f, double* hist_
   }
 
   if (!has_pair_terms()) return;
+  neighbors_.ensure(s);
+  const std::size_t rows = neighbors_.rows();
+#ifdef _OPENMP
+  const int threads = n >= 512 ? omp_get_max_threads() : 1;
+#else
+  const int threads = 1;
+#endif
+  if (threads == 1) {
+    for (std::size_t i = 0; i < rows; ++i) pair_row(s, i, hist, hist_rate, f);
+    return;
+  }
+  // Each thread sums into its own buffer over a static share of the rows; the
+  // buffers are then added in thread order, so a run is reproducible at a given
+  // thread count and differs across thread counts only by round-off.
+  thread_forces_.resize(static_cast<std::size_t>(threads));
+#pragma omp parallel num_threads(threads)
+  {
+    Forces& mine = thread_forces_[static_cast<std::size_t>(omp_get_thread_num())];
+    mine.reset(n);
+#pragma omp for schedule(static)
+    for (std::size_t i = 0; i < rows; ++i) pair_row(s, i, hist, hist_rate, mine);
+  }
+  for (const Forces& t : thread_forces_) {
+    f.fx += t.fx;
+    f.fy += t.fy;
+    f.torque += t.torque;
+  }
+}
+
+// The pairs of neighbour row i: the joined normal force, and in contact the
+// contact sub-models with their history.
+void Scene::pair_row(const State& s, std::size_t i, const double* hist, double* hist_rate,
+                     Forces& f) const {
   const ContactModel* cm = profile_->contact();
   const double h_x = profile_->h_x();
   const double R2 = 2 * medium_.R_p;
-  std::vector<double> zeros(static_cast<std::size_t>(history_size_), 0.0);
-
-  for_each_pair(s, profile_->range(),
-                [&](std::size_t i, std::size_t j, double dx, double dy, double r) {
-                  const double h = r - R2;
-                  const double nx = dx / r, ny = dy / r;
-                  double Fn, Ft = 0, Mi = 0, Mj = 0;
-                  if (h >= h_x) {
-                    Fn = profile_->noncontact_force(h);
-                  } else {
-                    const ContactGeom g = cm->geometry(h);
-                    const ContactConstants& cc = cm->constants();
-                    const double lever = 0.5 * r;
-                    const PairKinematics k = kinematics(s, i, j, nx, ny, lever, cc.R_star);
-                    const double* hp = zeros.data();
-                    double* rp = nullptr;
-                    if (history_size_ > 0) {
-                      auto it = contact_index_.find(pair_key(i, j));
-                      if (it != contact_index_.end()) {
-                        hp = hist + it->second;
-                        if (hist_rate) rp = hist_rate + it->second;
-                      }
-                    }
-                    PairForce pf;
-                    for (std::size_t t = 0; t < contact_terms_.size(); ++t) {
-                      const int off = history_offsets_[t];
-                      contact_terms_[t]->add(g, cc, k, hp + off, pf);
-                      if (rp) contact_terms_[t]->history_rate(g, cc, k, hp + off, rp + off);
-                    }
-                    Fn = g.F_ne + pf.Fn;
-                    Ft = pf.Ft;
-                    Mi = lever * Ft + pf.M_i;
-                    Mj = lever * Ft + pf.M_j;
-                  }
-                  const double tx = -ny, ty = nx;
-                  const double fx = -Fn * nx + Ft * tx, fy = -Fn * ny + Ft * ty;  // on i
-                  f.fx[i] += fx;
-                  f.fy[i] += fy;
-                  f.fx[j] -= fx;
-                  f.fy[j] -= fy;
-                  f.torque[i] += Mi;
-                  f.torque[j] += Mj;
-                });
+  const double r_max = R2 + profile_->range(), r2_max = r_max * r_max;
+  static const double zeros[kMaxHistory] = {};
+  for (const std::uint32_t* p = neighbors_.begin(i); p != neighbors_.end(i); ++p) {
+    const std::size_t j = *p;
+    double dx, dy;
+    separation(s, i, j, dx, dy);
+    const double r2 = dx * dx + dy * dy;
+    if (r2 >= r2_max) continue;
+    const double r = std::sqrt(r2);
+    const double h = r - R2;
+    const double nx = dx / r, ny = dy / r;
+    double Fn, Ft = 0, Mi = 0, Mj = 0;
+    if (h >= h_x) {
+      Fn = profile_->noncontact_force(h);
+    } else {
+      const ContactGeom g = cm->geometry(h);
+      const ContactConstants& cc = cm->constants();
+      const double lever = 0.5 * r;
+      const PairKinematics k = kinematics(s, i, j, nx, ny, lever, cc.R_star);
+      const double* hp = zeros;
+      double* rp = nullptr;
+      if (history_size_ > 0) {
+        auto it = contact_index_.find(pair_key(i, j));
+        if (it != contact_index_.end()) {
+          hp = hist + it->second;
+          if (hist_rate) rp = hist_rate + it->second;
+        }
+      }
+      PairForce pf;
+      for (std::size_t t = 0; t < contact_terms_.size(); ++t) {
+        const int off = history_offsets_[t];
+        contact_terms_[t]->add(g, cc, k, hp + off, pf);
+        if (rp) contact_terms_[t]->history_rate(g, cc, k, hp + off, rp + off);
+      }
+      Fn = g.F_ne + pf.Fn;
+      Ft = pf.Ft;
+      Mi = lever * Ft + pf.M_i;
+      Mj = lever * Ft + pf.M_j;
+    }
+    const double tx = -ny, ty = nx;
+    const double fx = -Fn * nx + Ft * tx, fy = -Fn * ny + Ft * ty;  // on i
+    f.fx[i] += fx;
+    f.fy[i] += fy;
+    f.fx[j] -= fx;
+    f.fy[j] -= fy;
+    f.torque[i] += Mi;
+    f.torque[j] += Mj;
+  }
 }
 
 bool Scene::end_step() {

@@ -86,6 +86,8 @@ class Scene {
   double kinetic_energy(const State& s) const;
 
  private:
+  void pair_row(const State& s, std::size_t i, const double* hist, double* hist_rate,
+                Forces& f) const;
   template <class Visit>
   void for_each_pair(const State& s, double range, Visit&& visit) const;
 
@@ -102,7 +104,9 @@ class Scene {
   std::unordered_map<std::uint64_t, std::size_t> contact_index_;  // (i << 32 | j) -> offset
   double mass_ = 0, inertia_ = 0;
   mutable std::uint64_t rhs_evaluations_ = 0;
-  mutable NeighborList neighbors_;  // rebuilt lazily for whatever state is evaluated
+  static constexpr int kMaxHistory = 16;
+  mutable NeighborList neighbors_;
+  mutable std::vector<Forces> thread_forces_;  // rebuilt lazily for whatever state is evaluated
 };
 
 }  // namespace coagulum
