@@ -6,11 +6,14 @@
 #include <chrono>
 #include <cstdio>
 #include <iostream>
+#include <optional>
 
 #include "framework/error.hpp"
 #include "framework/inspect.hpp"
 #include "framework/integrator.hpp"
+#include "framework/pec.hpp"
 #include "framework/registry.hpp"
+#include "framework/runner.hpp"
 #include "framework/scenario.hpp"
 #include "framework/scene.hpp"
 
@@ -64,42 +67,11 @@ void print_plugins(bool markdown) {
   }
 }
 
-int run(const Scenario& sc, bool quiet) {
-  auto scene = Scene::build(sc);
-  auto integrator =
-      Registry::global().make<Integrator>(sc.integrator_kind, sc.integrator, sc.medium);
-  const double t_end = sc.run["t_end"], sample_dt = sc.run["sample_dt"];
-  const auto n_samples = static_cast<long long>(std::ceil(t_end / sample_dt - 1e-9));
-  spdlog::info("{}: {} particles, integrator {}, to t = {:g} s in {} samples", sc.name,
-               scene->state.size(), sc.integrator_kind, t_end, n_samples);
-  const auto t0 = std::chrono::steady_clock::now();
-  for (long long k = 1; k <= n_samples; ++k) {
-    const double t = std::min(t_end, static_cast<double>(k) * sample_dt);
-    integrator->advance_to(*scene, t);
-    if (!quiet && (k % std::max(1LL, n_samples / 100) == 0 || k == n_samples)) {
-      const double wall =
-          std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-      const double frac = t / t_end;
-      fmt::print(stderr, "\r[{:<40}] {:5.1f}%  t = {:.3e} s  {:.3g} s wall  ETA {:.0f} s ",
-                 std::string(static_cast<std::size_t>(40 * frac), '#'), 100 * frac, t, wall,
-                 wall / frac * (1 - frac));
-    }
-  }
-  if (!quiet) fmt::print(stderr, "\n");
-  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  const State& s = scene->state;
-  fmt::print(
-      "scenario: {}\nparticles: {}\nt_end_s: {:.6g}\nsteps: {}\nrhs_evaluations: {}\n"
-      "wall_s: {:.3f}\ncontacts: {}\nE_kin_kT: {:.6g}\nE_pot_kT: {:.6g}\n",
-      sc.name, s.size(), s.t, integrator->steps(), scene->rhs_evaluations(), wall,
-      scene->contacts().size(), scene->kinetic_energy(s) / sc.medium.kT(),
-      scene->potential_energy(s) / sc.medium.kT());
-  if (s.size() == 2) {
-    double dx, dy;
-    scene->separation(s, 0, 1, dx, dy);
-    fmt::print("final_gap_m: {:.6g}\n", std::hypot(dx, dy) - 2 * sc.medium.R_p);
-  }
-  return 0;
+int run(const Scenario& sc, const RunOptions& opt) {
+  const RunResult r = run_scenario(sc, opt);
+  fmt::print("{}", summary_text(r.summary));
+  spdlog::info("results in {}: trajectory.h5, summary.yaml, run.log", r.out_dir);
+  return r.complete ? 0 : 130;
 }
 
 }  // namespace
@@ -141,6 +113,24 @@ int main(int argc, char** argv) {
   add_common(c_barrier, false);
   auto* c_run = app.add_subcommand("run", "integrate the scene to run.t_end");
   add_common(c_run, false);
+  RunOptions run_opt;
+  c_run->add_option("--out", run_opt.out_dir, "output directory (default: out/<scenario name>)");
+  c_run->add_flag("--resume", run_opt.resume,
+                  "continue from the checkpoint in the output directory");
+  auto* c_analyze =
+      app.add_subcommand("analyze", "recompute aggregates and kinetics from a saved trajectory");
+  std::string traj;
+  std::optional<double> bond_threshold;
+  c_analyze->add_option("TRAJ", traj, "trajectory.h5 written by coagulum run")->required();
+  c_analyze->add_option("--bond-threshold", bond_threshold,
+                        "bonded below this surface gap (m; default: the scenario's h_bond)");
+  auto* c_pec = app.add_subcommand("pec", "find the critical Peclet number by bisection (Fig. 2)");
+  add_common(c_pec, false);
+  PecOptions pec_opt;
+  c_pec->add_option("--tol", pec_opt.rel_tol, "relative width of the final bracket");
+  c_pec->add_option("--bracket", pec_opt.bracket,
+                    "first bracket: theory (1 - this, 1 + 0.618 this)");
+  c_pec->add_option("--t-max", pec_opt.t_max, "longest simulated time of one trial (s)");
 
   try {
     app.parse(argc, argv);
@@ -169,8 +159,14 @@ int main(int argc, char** argv) {
       const Scenario sc = load(file, sets);
       for (const auto& [k, v] : barrier_report(*Scene::build(sc, false)))
         fmt::print("{}: {}\n", k, v);
+    } else if (c_pec->parsed()) {
+      for (const auto& [k, v] : pec_report(find_pec(load(file, sets), pec_opt)))
+        fmt::print("{}: {}\n", k, v);
     } else if (c_run->parsed()) {
-      return run(load(file, sets), quiet);
+      run_opt.progress = !quiet;
+      return run(load(file, sets), run_opt);
+    } else if (c_analyze->parsed()) {
+      fmt::print("{}", summary_text(analyze_trajectory(traj, bond_threshold)));
     }
   } catch (const Error& e) {
     spdlog::error("{}", e.what());

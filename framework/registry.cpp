@@ -68,6 +68,9 @@ void Registry::load_library(const std::string& path) {
   const std::string canonical = std::filesystem::weakly_canonical(path, ec).string();
   for (const auto& l : loaded_)
     if (l == canonical) return;
+  // A library's registrars run once per process, so a second dlopen of a
+  // rejected library would register nothing and hide the first reason.
+  if (auto it = rejected_.find(canonical); it != rejected_.end()) throw Error(it->second);
   const std::size_t before = entries_.size();
   origin_ = path;
   deferred_.clear();
@@ -80,12 +83,17 @@ void Registry::load_library(const std::string& path) {
   }
   auto errors = take_deferred_errors();
   if (!errors.empty()) {
-    std::string msg = fmt::format("plug-in library '{}' was rejected:", path);
-    for (const auto& e : errors) msg += "\n  " + e;
+    std::string msg = fmt::format("plug-in library '{}' was rejected: ", path);
+    for (std::size_t k = 0; k < errors.size(); ++k) msg += (k ? "; " : "") + errors[k];
+    rejected_.emplace(canonical, msg);
     throw Error(msg);
   }
-  if (entries_.size() == before)
-    throw Error(fmt::format("plug-in library '{}' loaded but registered no plug-in", path));
+  if (entries_.size() == before) {
+    const std::string msg =
+        fmt::format("plug-in library '{}' loaded but registered no plug-in", path);
+    rejected_.emplace(canonical, msg);
+    throw Error(msg);
+  }
   loaded_.push_back(canonical);
 }
 

@@ -85,7 +85,8 @@ class Registry {
 
   // Loads an out-of-tree plug-in library. Throws an Error naming the library
   // when it cannot be loaded, registers nothing, or registers a name already
-  // taken. Loading the same library twice is a no-op.
+  // taken. Loading the same library twice is a no-op; loading a rejected one
+  // again repeats its error.
   void load_library(const std::string& path);
 
   // Errors raised while static registrars ran (duplicates); cleared on read.
@@ -103,6 +104,7 @@ class Registry {
   std::map<std::string, Entry> entries_;
   std::vector<std::string> deferred_;
   std::vector<std::string> loaded_;
+  std::map<std::string, std::string> rejected_;  // library -> why, to repeat on a second load
   std::string origin_ = "built-in";
 };
 

@@ -3,12 +3,18 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <charconv>
 #include <filesystem>
 #include <fstream>
+#include <limits>
+#include <map>
+#include <optional>
 #include <set>
 #include <sstream>
 
+#include "framework/domain.hpp"
 #include "framework/error.hpp"
+#include "framework/integrator.hpp"
 #include "framework/registry.hpp"
 
 namespace coagulum {
@@ -28,10 +34,53 @@ Schema run_schema() {
   Schema s;
   s.params = {positive("t_end", "s", 1e-6, "simulated time to reach"),
               positive("sample_dt", "s", 4e-10, "sampling interval")};
+  ParamSpec every = ranged("checkpoint_every", "samples", 100, 1, 1e15,
+                           "write a checkpoint every this many samples (and at the end)");
+  every.integer = true;
+  ParamSpec frames = ranged("trajectory_every", "samples", 1, 1, 1e15,
+                            "write positions, velocities and aggregates every this many samples "
+                            "(the observables every sample)");
+  frames.integer = true;
+  s.params.push_back(every);
+  s.params.push_back(frames);
+  return s;
+}
+
+Schema analysis_schema() {
+  const double inf = std::numeric_limits<double>::infinity();
+  auto fraction = [](std::string name, double def, std::string doc) {
+    ParamSpec p = ranged(std::move(name), "-", def, 0, 1, std::move(doc));
+    p.min_exclusive = true;
+    return p;
+  };
+  Schema s;
+  s.params = {optional_ranged("h_bond", "m", -inf, inf,
+                              "bonded when the surface gap is below this (default: the contact "
+                              "model's h_x)"),
+              fraction("lag_fraction", 0.05,
+                       "lag line: samples before n_p first reaches this "
+                       "fraction of max n_p"),
+              fraction("growth_lo", 0.2, "growth line: from this fraction of max n_p"),
+              fraction("growth_hi", 0.8, "growth line: up to this fraction of max n_p"),
+              non_negative("smooth_window", "s", 0.0,
+                           "width of the smoother of d n_p2/dt (0: chosen from the data)"),
+              non_negative("plateau_slope_fraction", "-", 0.1,
+                           "t_c is reached when the final slope of n_p is at most this fraction "
+                           "of the growth slope")};
   return s;
 }
 
 namespace {
+
+// Where to report a problem with map[key]: the value, or the key when the value
+// is empty (the mark of an empty value lies after the key, often on the next line).
+YAML::Node place(const YAML::Node& map, const std::string& key) {
+  const YAML::Node v = map[key];
+  if (!v.IsDefined() || !v.IsNull()) return v;
+  for (const auto& kv : map)
+    if (kv.first.IsScalar() && kv.first.Scalar() == key) return kv.first;
+  return v;
+}
 
 const char* node_type(const YAML::Node& n) {
   switch (n.Type()) {
@@ -56,15 +105,40 @@ class Validator {
 
   std::string where(const YAML::Node& n, const std::string& path) const {
     for (const auto& o : overridden_)
-      if (path == o || path.rfind(o + ".", 0) == 0) return fmt::format("--set {}", o);
+      if (path == o || path.rfind(o + ".", 0) == 0 || path.rfind(o + "[", 0) == 0)
+        return fmt::format("--set {}", o);
     if (n.IsDefined() && !n.Mark().is_null())
       return fmt::format("{}:{}:{}", source_, n.Mark().line + 1, n.Mark().column + 1);
+    // A section or key that only an override created has no place in the file.
+    for (const auto& o : overridden_)
+      if (o.rfind(path + ".", 0) == 0) return fmt::format("--set {}", o);
     return source_;
   }
   void error(const YAML::Node& n, const std::string& path, const std::string& msg) {
     errors_.push_back(fmt::format("{}: {}: {}", where(n, path), path, msg));
   }
   const std::vector<std::string>& errors() const { return errors_; }
+
+  // The name of a mapping's key, or nothing (reported) when the key is not a
+  // name or repeats one given earlier in the same mapping.
+  std::optional<std::string> key(const YAML::Node& k, const std::string& parent,
+                                 std::map<std::string, YAML::Mark>& seen) {
+    if (!k.IsScalar()) {
+      error(k, parent.empty() ? "(top level)" : parent,
+            fmt::format("expected a key name, got {}", node_type(k)));
+      return std::nullopt;
+    }
+    const std::string name = k.Scalar();
+    const auto [it, fresh] = seen.emplace(name, k.Mark());
+    if (!fresh) {
+      error(k, parent.empty() ? name : parent + "." + name,
+            it->second.is_null() ? fmt::format("duplicate key '{}'", name)
+                                 : fmt::format("duplicate key '{}' (first given at line {})", name,
+                                               it->second.line + 1));
+      return std::nullopt;
+    }
+    return name;
+  }
 
   // Checks a mapping against a schema; fills defaults; records the resolved values.
   Params section(const YAML::Node& node, const std::string& path, const Schema& schema,
@@ -74,40 +148,43 @@ class Validator {
       error(node, path, fmt::format("expected a mapping of keys, got {}", node_type(node)));
       return out;
     }
-    std::set<std::string> seen;
+    std::map<std::string, YAML::Mark> seen;
     if (node.IsMap())
       for (const auto& kv : node) {
-        const std::string key = kv.first.as<std::string>();
+        const auto name = this->key(kv.first, path, seen);
+        if (!name) continue;
+        const std::string& key = *name;
         const std::string kpath = path + "." + key;
         const YAML::Node& v = kv.second;
-        seen.insert(key);
         if (skip.count(key)) continue;
         if (const ParamSpec* spec = schema.find(key)) {
+          const bool unitless = spec->unit == "-";
+          const std::string unit = unitless ? "dimensionless" : spec->unit;
           if (!v.IsScalar()) {
-            error(v, kpath,
-                  fmt::format("expected a number ({}), got {}", spec->unit, node_type(v)));
+            error(v.IsNull() ? kv.first : v, kpath,
+                  fmt::format("expected a number ({}), got {}", unit, node_type(v)));
             continue;
           }
           double x;
           try {
             x = v.as<double>();
           } catch (const YAML::Exception&) {
-            error(v, kpath,
-                  fmt::format("expected a number ({}), got '{}'", spec->unit, v.Scalar()));
+            error(v, kpath, fmt::format("expected a number ({}), got '{}'", unit, v.Scalar()));
             continue;
           }
           if (!spec->in_range(x)) {
             error(v, kpath,
-                  fmt::format("{} is out of range: expected {}{} in {} ({})", v.Scalar(),
-                              spec->integer ? "an integer " : "", spec->unit, spec->range_text(),
-                              spec->doc));
+                  fmt::format("{} is out of range: expected {} in {}{} ({})", v.Scalar(),
+                              spec->integer ? "an integer" : "a value", spec->range_text(),
+                              unitless ? "" : " " + spec->unit, spec->doc));
             continue;
           }
           out.set(key, x);
           resolved[key] = x;
         } else if (auto it = schema.strings.find(key); it != schema.strings.end()) {
           if (!v.IsScalar()) {
-            error(v, kpath, fmt::format("expected a name, got {}", node_type(v)));
+            error(v.IsNull() ? kv.first : v, kpath,
+                  fmt::format("expected a name, got {}", node_type(v)));
             continue;
           }
           const auto& allowed = it->second;
@@ -143,9 +220,11 @@ class Validator {
   }
 
   // The plug-in that `path.kind` names, which must be of the given kind.
-  const PluginInfo* kind(const YAML::Node& node, const std::string& path, PluginKind want) {
+  // `at` is where to report a section that is not a mapping (see place()).
+  const PluginInfo* kind(const YAML::Node& node, const YAML::Node& at, const std::string& path,
+                         PluginKind want) {
     if (!node.IsMap()) {
-      error(node, path, fmt::format("expected a mapping with a 'kind', got {}", node_type(node)));
+      error(at, path, fmt::format("expected a mapping with a 'kind', got {}", node_type(node)));
       return nullptr;
     }
     const YAML::Node k = node["kind"];
@@ -159,10 +238,16 @@ class Validator {
       return nullptr;
     }
     const PluginInfo* info = Registry::global().find(k.Scalar());
-    if (!info || info->kind != want) {
+    if (!info) {
       error(
           k, path + ".kind",
           fmt::format("unknown {} '{}'; registered: {}", kind_name(want), k.Scalar(), names(want)));
+      return nullptr;
+    }
+    if (info->kind != want) {
+      error(k, path + ".kind",
+            fmt::format("'{}' is a {} plug-in, not a {}; registered: {}", k.Scalar(),
+                        kind_name(info->kind), kind_name(want), names(want)));
       return nullptr;
     }
     return info;
@@ -212,6 +297,26 @@ void apply_override(YAML::Node& root, const std::string& o) {
   cur[keys.back()] = value;
 }
 
+template <class Base>
+void construct(const PluginInfo& info, const Params& p, const Medium& m) {
+  (void)Registry::global().make<Base>(info.name, p, m);
+}
+
+// Builds a plug-in once and drops it, so that the checks its constructor makes
+// (keys that exclude each other, sizes that leave no room) are reported with the
+// place in the scenario that configures it.
+void construct(const PluginInfo& info, const Params& p, const Medium& m) {
+  switch (info.kind) {
+    case PluginKind::normal: construct<NormalTerm>(info, p, m); break;
+    case PluginKind::contact: construct<ContactModel>(info, p, m); break;
+    case PluginKind::contact_term: construct<ContactTerm>(info, p, m); break;
+    case PluginKind::wall: construct<WallTerm>(info, p, m); break;
+    case PluginKind::particle: construct<ParticleTerm>(info, p, m); break;
+    case PluginKind::domain: construct<Domain>(info, p, m); break;
+    case PluginKind::integrator: construct<Integrator>(info, p, m); break;
+  }
+}
+
 }  // namespace
 
 const char* builtin_scenario_text() {
@@ -231,6 +336,9 @@ run:      { t_end: 1.0e-6, sample_dt: 1e-8 }
 }
 
 Scenario load_scenario(const std::string& path, const std::vector<std::string>& overrides) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec))
+    throw Error(fmt::format("{}: is a directory, not a scenario file", path));
   std::ifstream in(path);
   if (!in) throw Error(fmt::format("{}: cannot open the scenario file", path));
   std::stringstream ss;
@@ -240,16 +348,23 @@ Scenario load_scenario(const std::string& path, const std::vector<std::string>& 
 
 Scenario parse_scenario(const std::string& text, const std::string& source,
                         const std::vector<std::string>& overrides) {
-  YAML::Node root;
+  std::vector<YAML::Node> docs;
   try {
-    root = YAML::Load(text);
+    docs = YAML::LoadAll(text);
   } catch (const YAML::ParserException& e) {
     throw Error(fmt::format("{}:{}:{}: YAML syntax error: {}", source, e.mark.line + 1,
                             e.mark.column + 1, e.msg));
   }
+  if (docs.size() > 1) {
+    const YAML::Mark m = docs[1].Mark();
+    throw Error(fmt::format("{}{}: expected one YAML document, found {} (separated by '---')",
+                            source, m.is_null() ? "" : fmt::format(":{}", m.line + 1),
+                            docs.size()));
+  }
+  YAML::Node root = docs.empty() ? YAML::Node() : docs[0];
   if (!root.IsMap())
-    throw Error(fmt::format("{}: expected a mapping of sections at the top, got {}", source,
-                            node_type(root)));
+    throw Error(fmt::format("{}: expected a mapping of sections at the top, got {}{}", source,
+                            node_type(root), root.IsNull() ? " (is the file empty?)" : ""));
   std::set<std::string> overridden;
   for (const auto& o : overrides) {
     apply_override(root, o);
@@ -261,15 +376,18 @@ Scenario parse_scenario(const std::string& text, const std::string& source,
   sc.source = source;
   YAML::Node res(YAML::NodeType::Map);
 
-  const std::set<std::string> sections = {"scenario",   "seed",   "material",
-                                          "fluid",      "domain", "interactions",
-                                          "integrator", "run",    "plugins"};
+  const std::set<std::string> sections = {"scenario", "seed",         "material",   "fluid",
+                                          "domain",   "interactions", "integrator", "run",
+                                          "plugins",  "analysis"};
+  std::map<std::string, YAML::Mark> top_keys;
   for (const auto& kv : root) {
-    const std::string key = kv.first.as<std::string>();
+    const auto name = v.key(kv.first, "", top_keys);
+    if (!name) continue;
+    const std::string& key = *name;
     if (!sections.count(key))
       v.error(kv.first, key,
               fmt::format("unknown section '{}'; expected one of: scenario, seed, material, fluid, "
-                          "domain, interactions, integrator, run, plugins",
+                          "domain, interactions, integrator, run, plugins, analysis",
                           key));
   }
 
@@ -282,8 +400,10 @@ Scenario parse_scenario(const std::string& text, const std::string& source,
       const auto base = std::filesystem::path(source).parent_path();
       for (std::size_t k = 0; k < libs.size(); ++k) {
         const std::string kpath = fmt::format("plugins[{}]", k);
-        if (!libs[k].IsScalar()) {
-          v.error(libs[k], kpath, "expected a library path");
+        if (!libs[k].IsScalar() || libs[k].Scalar().empty()) {
+          v.error(libs[k], kpath,
+                  fmt::format("expected a library path, got {}",
+                              libs[k].IsScalar() ? "an empty string" : node_type(libs[k])));
           continue;
         }
         std::filesystem::path lib = libs[k].Scalar();
@@ -295,28 +415,30 @@ Scenario parse_scenario(const std::string& text, const std::string& source,
           v.error(libs[k], kpath, e.what());
         }
       }
-      res["plugins"] = libs;
+      // As loaded, so that the resolved scenario finds them from anywhere.
+      for (const auto& lib : sc.plugin_libraries) res["plugins"].push_back(lib);
     }
   }
 
   if (const YAML::Node n = root["scenario"]; !n.IsDefined())
     v.error(root, "scenario", "missing required key 'scenario' (the scenario's name)");
   else if (!n.IsScalar())
-    v.error(n, "scenario", fmt::format("expected a name, got {}", node_type(n)));
+    v.error(place(root, "scenario"), "scenario",
+            fmt::format("expected a name, got {}", node_type(n)));
   else
     sc.name = n.Scalar();
   res["scenario"] = sc.name;
 
   if (const YAML::Node n = root["seed"]; n.IsDefined()) {
-    try {
-      const long long s = n.as<long long>();
-      if (s < 0) throw YAML::Exception(YAML::Mark::null_mark(), "negative");
-      sc.seed = static_cast<std::uint64_t>(s);
-    } catch (const YAML::Exception&) {
-      v.error(n, "seed",
-              fmt::format("expected a non-negative integer, got '{}'",
-                          n.IsScalar() ? n.Scalar() : node_type(n)));
-    }
+    const std::string text = n.IsScalar() ? n.Scalar() : "";
+    std::uint64_t s = 0;
+    const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), s);
+    if (text.empty() || ec != std::errc() || end != text.data() + text.size())
+      v.error(place(root, "seed"), "seed",
+              fmt::format("expected a non-negative integer below 2^64 (the random seed), got {}",
+                          n.IsScalar() ? "'" + text + "'" : node_type(n)));
+    else
+      sc.seed = s;
   }
   res["seed"] = sc.seed;
 
@@ -327,13 +449,15 @@ Scenario parse_scenario(const std::string& text, const std::string& source,
 
   if (const YAML::Node d = root["domain"]; !d.IsDefined()) {
     v.error(root, "domain", "missing required section 'domain' (with a 'kind')");
-  } else if (const PluginInfo* info = v.kind(d, "domain", PluginKind::domain)) {
+  } else if (const PluginInfo* info =
+                 v.kind(d, place(root, "domain"), "domain", PluginKind::domain)) {
     sc.domain_kind = info->name;
     res["domain"] = YAML::Node(YAML::NodeType::Map);
     res["domain"]["kind"] = info->name;
     sc.domain = v.section(d, "domain", info->schema, res["domain"], {"kind"});
   }
 
+  std::vector<YAML::Node> interaction_keys;  // parallel to sc.interactions
   if (const YAML::Node in = root["interactions"]; !in.IsDefined()) {
     v.error(root, "interactions",
             "missing required section 'interactions' (the force plug-ins; {} for none)");
@@ -343,19 +467,31 @@ Scenario parse_scenario(const std::string& text, const std::string& source,
   } else {
     res["interactions"] = YAML::Node(YAML::NodeType::Map);
     int contact_models = 0;
+    std::map<std::string, YAML::Mark> seen;
     if (in.IsMap())
       for (const auto& kv : in) {
-        const std::string name = kv.first.as<std::string>();
+        const auto key = v.key(kv.first, "interactions", seen);
+        if (!key) continue;
+        const std::string& name = *key;
         const std::string path = "interactions." + name;
         const PluginInfo* info = Registry::global().find(name);
-        if (!info || info->kind == PluginKind::domain || info->kind == PluginKind::integrator) {
+        if (info && (info->kind == PluginKind::domain || info->kind == PluginKind::integrator)) {
+          v.error(kv.first, path,
+                  fmt::format("'{}' is not an interaction but a plug-in of kind {}; name it as "
+                              "{}.kind instead",
+                              name, kind_name(info->kind), kind_name(info->kind)));
+          continue;
+        }
+        if (!info) {
           std::vector<std::string> known;
           for (const PluginInfo* p : Registry::global().all())
             if (p->kind != PluginKind::domain && p->kind != PluginKind::integrator)
               known.push_back(p->name);
           v.error(
               kv.first, path,
-              fmt::format("unknown interaction plug-in '{}'; registered: {}", name, join(known)));
+              fmt::format("unknown interaction plug-in '{}'; registered: {} (out-of-tree plug-ins "
+                          "register when their library is listed under 'plugins')",
+                          name, join(known)));
           continue;
         }
         if (info->kind == PluginKind::contact && ++contact_models > 1)
@@ -363,12 +499,15 @@ Scenario parse_scenario(const std::string& text, const std::string& source,
         res["interactions"][name] = YAML::Node(YAML::NodeType::Map);
         sc.interactions.emplace_back(
             name, v.section(kv.second, path, info->schema, res["interactions"][name]));
+        interaction_keys.push_back(kv.first);
       }
-    for (const auto& [name, _] : sc.interactions)
+    for (std::size_t k = 0; k < sc.interactions.size(); ++k) {
+      const std::string& name = sc.interactions[k].first;
       for (const auto& need : Registry::global().find(name)->requires_plugins)
         if (!sc.has_interaction(need))
-          v.error(in, "interactions." + name,
+          v.error(interaction_keys[k], "interactions." + name,
                   fmt::format("'{}' acts in contact and needs '{}' in the same scene", name, need));
+    }
   }
 
   if (const YAML::Node it = root["integrator"]; !it.IsDefined()) {
@@ -376,7 +515,8 @@ Scenario parse_scenario(const std::string& text, const std::string& source,
     sc.integrator = Params::defaults(Registry::global().find("verlet")->schema);
     res["integrator"]["kind"] = "verlet";
     for (const auto& [k, x] : sc.integrator.values()) res["integrator"][k] = x;
-  } else if (const PluginInfo* info = v.kind(it, "integrator", PluginKind::integrator)) {
+  } else if (const PluginInfo* info =
+                 v.kind(it, place(root, "integrator"), "integrator", PluginKind::integrator)) {
     sc.integrator_kind = info->name;
     res["integrator"] = YAML::Node(YAML::NodeType::Map);
     res["integrator"]["kind"] = info->name;
@@ -386,13 +526,38 @@ Scenario parse_scenario(const std::string& text, const std::string& source,
   res["run"] = YAML::Node(YAML::NodeType::Map);
   sc.run = v.section(root["run"], "run", run_schema(), res["run"]);
 
+  res["analysis"] = YAML::Node(YAML::NodeType::Map);
+  sc.analysis = v.section(root["analysis"], "analysis", analysis_schema(), res["analysis"]);
+  if (sc.analysis.has("growth_lo") && sc.analysis.has("growth_hi") &&
+      !(sc.analysis["growth_lo"] < sc.analysis["growth_hi"]))
+    v.error(static_cast<const YAML::Node&>(root["analysis"])["growth_hi"], "analysis.growth_hi",
+            fmt::format("{:g} must exceed growth_lo = {:g}", sc.analysis["growth_hi"],
+                        sc.analysis["growth_lo"]));
+
+  if (v.errors().empty()) {
+    sc.medium = Medium::from(sc.material, sc.fluid);
+    const Registry& reg = Registry::global();
+    auto probe = [&](const std::string& name, const Params& p, const YAML::Node& at,
+                     const std::string& path) {
+      try {
+        construct(*reg.find(name), p, sc.medium);
+      } catch (const std::exception& e) {
+        v.error(at, path, e.what());
+      }
+    };
+    for (std::size_t k = 0; k < sc.interactions.size(); ++k)
+      probe(sc.interactions[k].first, sc.interactions[k].second, interaction_keys[k],
+            "interactions." + sc.interactions[k].first);
+    probe(sc.domain_kind, sc.domain, root["domain"], "domain");
+    probe(sc.integrator_kind, sc.integrator, root["integrator"], "integrator");
+  }
+
   if (!v.errors().empty()) {
     std::string msg = fmt::format("{}: the scenario is not valid ({} problem{}):", source,
                                   v.errors().size(), v.errors().size() == 1 ? "" : "s");
     for (const auto& e : v.errors()) msg += "\n  " + e;
     throw Error(msg);
   }
-  sc.medium = Medium::from(sc.material, sc.fluid);
   sc.resolved = res;
   return sc;
 }

@@ -25,6 +25,7 @@ struct Scenario {
   std::string integrator_kind;
   Params integrator;
   Params run;
+  Params analysis;                            // the kinetic analysis (MODEL.md §4)
   std::vector<std::string> plugin_libraries;  // as resolved paths
   YAML::Node resolved;                        // the whole scenario with defaults filled in
 
@@ -44,5 +45,6 @@ const char* builtin_scenario_text();
 
 // Schemas of the fixed sections, for `coagulum plugins` and the docs.
 Schema run_schema();
+Schema analysis_schema();
 
 }  // namespace coagulum

@@ -294,6 +294,23 @@ bool Scene::end_step() {
   return changed;
 }
 
+void Scene::restore_contacts(std::vector<Contact> contacts, std::vector<double> hist) {
+  const std::size_t h = static_cast<std::size_t>(history_size_);
+  if (hist.size() != contacts.size() * h)
+    throw Error(fmt::format("restoring contacts: {} history values for {} contacts of {} each",
+                            hist.size(), contacts.size(), h));
+  for (const Contact& c : contacts)
+    if (c.i >= c.j || c.j >= state.size() || c.offset + h > hist.size())
+      throw Error(
+          fmt::format("restoring contacts: pair ({}, {}) at offset {} does not fit {} "
+                      "particles",
+                      c.i, c.j, c.offset, state.size()));
+  contacts_ = std::move(contacts);
+  history = std::move(hist);
+  contact_index_.clear();
+  for (const Contact& c : contacts_) contact_index_.emplace(pair_key(c.i, c.j), c.offset);
+}
+
 void Scene::pack(double* y) const {
   const std::size_t n = state.size();
   for (std::size_t i = 0; i < n; ++i) {

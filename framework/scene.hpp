@@ -68,6 +68,9 @@ class Scene {
   // when the integrated state changed discontinuously (adaptive integrators
   // re-initialise then).
   bool end_step();
+  // Checkpoint restore: the contact list and history exactly as saved (after
+  // `state` has been restored). Throws Error when they do not fit the scene.
+  void restore_contacts(std::vector<Contact> contacts, std::vector<double> history);
 
   // Flat state vector for generic ODE integrators:
   // [x(N) y(N) vx(N) vy(N) omega(N) history(H)].

@@ -8,18 +8,24 @@
 #include "framework/integrator.hpp"
 #include "framework/registry.hpp"
 #include "framework/scene.hpp"
+#include "plugins/ode_support.hpp"
 
 namespace coagulum {
 namespace {
 
 class Verlet final : public Integrator {
  public:
-  Verlet(const Params& p, const Medium& m) : dt_(p["dt"]), m_(m.mass()), I_(m.inertia()) {}
+  Verlet(const Params& p, const Medium& m)
+      : dt_(p["dt"]),
+        m_(m.mass()),
+        I_(m.inertia()),
+        guard_("verlet", dt_, p.get("max_dt_omega", 1.0), 2.0) {}
 
   void advance_to(Scene& scene, double t_target) override {
     State& s = scene.state;
-    if (!primed_ || rate_.size() != scene.history.size()) prime(scene);
     if (t_target <= s.t) return;
+    guard_.start(scene);
+    if (!primed_ || rate_.size() != scene.history.size()) prime(scene);
     // Steps of exactly dt_ from the current time; the last one ends on t_target
     // (a remainder within 1e-6 dt_ of a full step is merged into it).
     const double t0 = s.t;
@@ -46,10 +52,38 @@ class Verlet final : public Integrator {
       if (!std::isfinite(s.x.sum() + s.y.sum() + s.vx.sum() + s.vy.sum() + s.omega.sum()))
         throw Error("verlet: the state became non-finite at t = " + std::to_string(s.t) +
                     " s; the step dt is beyond the stability limit of this scene");
+      guard_.check(scene);
       ++steps_;
     }
   }
   std::uint64_t steps() const override { return steps_; }
+
+  // [primed, N, H, fx(N), fy(N), torque(N), rate(H)]: the forces and history
+  // rates of the last evaluation, which the next step's first half-kick uses.
+  std::vector<double> save_state() const override {
+    const auto n = static_cast<std::size_t>(f_.fx.size());
+    std::vector<double> d{primed_ ? 1.0 : 0.0, static_cast<double>(n),
+                          static_cast<double>(rate_.size())};
+    d.insert(d.end(), f_.fx.data(), f_.fx.data() + n);
+    d.insert(d.end(), f_.fy.data(), f_.fy.data() + n);
+    d.insert(d.end(), f_.torque.data(), f_.torque.data() + n);
+    d.insert(d.end(), rate_.begin(), rate_.end());
+    return d;
+  }
+  void restore_state(const std::vector<double>& d, std::uint64_t steps) override {
+    steps_ = steps;
+    primed_ = false;
+    if (d.size() < 3 || d[0] == 0.0) return;
+    const auto n = static_cast<std::size_t>(d[1]), h = static_cast<std::size_t>(d[2]);
+    if (d.size() != 3 + 3 * n + h) throw Error("verlet: the saved integrator state is malformed");
+    f_.reset(n);
+    const double* p = d.data() + 3;
+    std::copy(p, p + n, f_.fx.data());
+    std::copy(p + n, p + 2 * n, f_.fy.data());
+    std::copy(p + 2 * n, p + 3 * n, f_.torque.data());
+    rate_.assign(p + 3 * n, p + 3 * n + h);
+    primed_ = true;
+  }
 
  private:
   void prime(Scene& scene) {
@@ -61,11 +95,17 @@ class Verlet final : public Integrator {
   Forces f_;
   std::vector<double> rate_;
   bool primed_ = false;
+  ode::StepGuard guard_;
   std::uint64_t steps_ = 0;
 };
 
 const Registrar<Integrator> registrar{
-    {"verlet", "velocity Verlet, fixed step", {{positive("dt", "s", 1e-10, "time step")}}},
+    {"verlet",
+     "velocity Verlet, fixed step",
+     {{positive("dt", "s", 1e-10, "time step"),
+       ranged("max_dt_omega", "-", 1.0, 0.0, 2.0,
+              "refuse dt omega above this (omega: the fastest oscillation met; 2 is the "
+              "stability bound, and the energy error grows like (dt omega)^2)")}}},
     [](const Params& p, const Medium& m) { return std::make_unique<Verlet>(p, m); }};
 
 }  // namespace

@@ -1,0 +1,156 @@
+// rk: explicit Runge-Kutta on the flat state (Scene::rhs).
+//   method: rk4     the classical fourth-order scheme at a fixed step dt, on the
+//                   same exact time grid as verlet;
+//   method: dopri5  (default) Dormand-Prince 5(4), adaptive, SUNDIALS ARKODE
+//                   ERKStep with ARKODE_DORMAND_PRINCE_7_4_5, rtol/atol/dt_max.
+// Spring histories are part of the flat state in both, so every stage sees the
+// history that belongs to it.
+#include <arkode/arkode_erkstep.h>
+
+#include <cstdlib>
+
+#include "framework/registry.hpp"
+#include "plugins/ode_support.hpp"
+
+namespace coagulum {
+namespace {
+
+// rk4 on the real axis is stable up to dt |lambda| = 2.785, on the imaginary
+// axis up to 2.828; the guard uses the smaller.
+constexpr double rk4_stability = 2.785;
+
+class Rk4 final : public Integrator {
+ public:
+  explicit Rk4(const Params& p)
+      : dt_(p["dt"]), guard_("rk (rk4)", dt_, p["max_dt_omega"], rk4_stability) {}
+
+  void advance_to(Scene& scene, double t_target) override {
+    State& s = scene.state;
+    if (!(t_target > s.t)) return;
+    guard_.start(scene);
+    const double t0 = s.t;
+    const auto n =
+        std::max<long long>(1, static_cast<long long>(std::ceil((t_target - t0) / dt_ - 1e-6)));
+    for (long long k = 1; k <= n; ++k) {
+      const double t_new = k == n ? t_target : t0 + static_cast<double>(k) * dt_;
+      const double t = s.t, dt = t_new - t;
+      const std::size_t m = scene.flat_size();
+      y_.resize(m);
+      tmp_.resize(m);
+      for (auto& v : k_) v.resize(m);
+      scene.pack(y_.data());
+      scene.rhs(t, y_.data(), k_[0].data());
+      stage(0.5 * dt, 0);
+      scene.rhs(t + 0.5 * dt, tmp_.data(), k_[1].data());
+      stage(0.5 * dt, 1);
+      scene.rhs(t + 0.5 * dt, tmp_.data(), k_[2].data());
+      stage(dt, 2);
+      scene.rhs(t_new, tmp_.data(), k_[3].data());
+      for (std::size_t i = 0; i < m; ++i)
+        y_[i] += dt / 6 * (k_[0][i] + 2 * k_[1][i] + 2 * k_[2][i] + k_[3][i]);
+      scene.unpack(y_.data());
+      s.t = t_new;
+      ode::require_finite(scene, "rk (rk4)", "dt is beyond the stability limit of this scene");
+      scene.end_step();
+      guard_.check(scene);
+      ++steps_;
+    }
+  }
+  std::uint64_t steps() const override { return steps_; }
+  // rk4 carries nothing from one step to the next: the scene is the whole state.
+  void restore_state(const std::vector<double>&, std::uint64_t steps) override { steps_ = steps; }
+
+ private:
+  void stage(double h, int j) {
+    for (std::size_t i = 0; i < y_.size(); ++i) tmp_[i] = y_[i] + h * k_[j][i];
+  }
+  double dt_;
+  std::vector<double> y_, tmp_;
+  std::vector<double> k_[4];
+  ode::StepGuard guard_;
+  std::uint64_t steps_ = 0;
+};
+
+class Dopri5 final : public ode::AdaptiveIntegrator {
+ public:
+  explicit Dopri5(const Params& p) : AdaptiveIntegrator("rk (dopri5)", p) {}
+  ~Dopri5() override { ERKStepFree(&mem_); }
+
+ protected:
+  // A restart keeps the last step size as the first guess (error control
+  // shrinks it if the new state needs less).
+  void create(double t0) override {
+    if (mem_) h_init_ = last_step();
+    ERKStepFree(&mem_);
+    mem_ = ERKStepCreate(&AdaptiveIntegrator::rhs, t0, y_, ctx_);
+    if (!mem_) throw Error(name_ + ": ERKStepCreate failed");
+    check(ERKStepSetErrHandlerFn(mem_, &AdaptiveIntegrator::on_error, this), "SetErrHandlerFn");
+    check(ERKStepSetTableNum(mem_, ARKODE_DORMAND_PRINCE_7_4_5), "SetTableNum");
+    configure();
+  }
+  void reinit(double t0) override {
+    h_init_ = last_step();
+    check(ERKStepReInit(mem_, &AdaptiveIntegrator::rhs, t0, y_), "ReInit");
+    configure();
+  }
+  void set_stop_time(double t) override { check(ERKStepSetStopTime(mem_, t), "SetStopTime"); }
+  int step(double tout, double& t) override {
+    sunrealtype tr = t;
+    const int flag = ERKStepEvolve(mem_, tout, y_, &tr, ARK_ONE_STEP);
+    t = tr;
+    return flag;
+  }
+  double last_step() const override {
+    sunrealtype h = 0;
+    ERKStepGetLastStep(mem_, &h);
+    return h;
+  }
+  std::string flag_name(int flag) const override {
+    char* s = ERKStepGetReturnFlagName(flag);
+    std::string r = s ? s : std::to_string(flag);
+    std::free(s);
+    return r;
+  }
+
+ private:
+  void configure() {
+    check(ERKStepSetUserData(mem_, this), "SetUserData");
+    check(ERKStepSVtolerances(mem_, rtol_, abstol_), "SVtolerances");
+    check(ERKStepSetMaxStep(mem_, dt_max_), "SetMaxStep");
+    check(ERKStepSetMinStep(mem_, dt_min_), "SetMinStep");
+    check(ERKStepSetMaxHnilWarns(mem_, -1), "SetMaxHnilWarns");
+    if (h_init_ > 0) check(ERKStepSetInitStep(mem_, h_init_), "SetInitStep");
+  }
+  void check(int flag, const char* what) const {
+    if (flag != 0) throw Error(fmt::format("{}: ERKStep{} failed ({})", name_, what, flag));
+  }
+  void* mem_ = nullptr;
+  double h_init_ = 0;
+};
+
+Schema rk_schema() {
+  Schema s;
+  s.params = ode::adaptive_params(1e-9, 1e-9);
+  s.params.insert(s.params.begin(),
+                  {positive("dt", "s", 1e-11, "time step of rk4"),
+                   ranged("max_dt_omega", "-", 1.0, 0.0, rk4_stability,
+                          "rk4 refuses dt omega above this (omega: the fastest oscillation met; "
+                          "2.785 is the stability bound)")});
+  s.strings = {{"method", {"rk4", "dopri5"}}};
+  return s;
+}
+
+const Registrar<Integrator> registrar{
+    {"rk",
+     "explicit Runge-Kutta: method rk4 (fixed step dt) or dopri5 (adaptive Dormand-Prince "
+     "5(4), ARKODE; default)",
+     rk_schema()},
+    [](const Params& p, const Medium&) -> std::unique_ptr<Integrator> {
+      const std::string method = p.has_str("method") ? p.str("method") : "dopri5";
+      if (method == "rk4") return std::make_unique<Rk4>(p);
+      if (method == "dopri5") return std::make_unique<Dopri5>(p);
+      throw Error("rk: method '" + method + "' is not one of: rk4, dopri5");
+    }};
+
+}  // namespace
+}  // namespace coagulum

@@ -1,0 +1,418 @@
+// The H5MD trajectory and the checkpoint file: what is written reads back
+// exactly, a writer killed at any moment or stopped by a full disk leaves a
+// file that reads up to its last complete sample, and a place that cannot be
+// written is reported as such.
+#include <doctest/doctest.h>
+#include <signal.h>
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <atomic>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include "framework/error.hpp"
+#include "framework/h5md.hpp"
+
+using namespace coagulum;
+namespace fs = std::filesystem;
+
+namespace {
+
+// A fresh directory, removed again at the end of the test.
+struct TempDir {
+  fs::path path;
+  TempDir() {
+    static std::atomic<int> counter{0};
+    path = fs::temp_directory_path() /
+           ("coagulum-h5md-" + std::to_string(::getpid()) + "-" + std::to_string(counter++));
+    fs::remove_all(path);
+    fs::create_directories(path);
+  }
+  ~TempDir() {
+    std::error_code ec;
+    fs::remove_all(path, ec);
+  }
+  std::string file(const std::string& name) const { return (path / name).string(); }
+};
+
+constexpr double kL = 1.5e-6;
+
+// Sample k of a synthetic run of n particles: positions that cross the
+// periodic boundary, velocities and labels that encode k and i.
+State synthetic_state(std::size_t n, std::size_t k) {
+  State s;
+  s.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const auto j = static_cast<Eigen::Index>(i);
+    s.x[j] = (static_cast<double>(i) - 2.0) * 0.4 * kL + 1e-9 * static_cast<double>(k);
+    s.y[j] = 1e-7 * static_cast<double>(i + 1) + 1e-10 * static_cast<double>(k);
+    s.vx[j] = 1e-3 * static_cast<double>(k) + static_cast<double>(i);
+    s.vy[j] = -1e-3 * static_cast<double>(k * i);
+  }
+  s.t = 1e-9 * static_cast<double>(k);
+  return s;
+}
+std::vector<int> synthetic_labels(std::size_t n, std::size_t k) {
+  std::vector<int> l(n);
+  for (std::size_t i = 0; i < n; ++i) l[i] = static_cast<int>((i + k) % 3);
+  return l;
+}
+ClusterStats synthetic_stats(std::size_t k) {
+  ClusterStats c;
+  c.n_p = 2 * k;
+  c.n_p2 = k;
+  c.n_aggregates = k / 2;
+  c.largest = k + 1;
+  return c;
+}
+double wrapped(double x) {
+  x -= kL * std::floor(x / kL);
+  return x >= kL ? x - kL : x;
+}
+
+void write_sample(TrajectoryWriter& w, std::size_t n, std::size_t k) {
+  const State s = synthetic_state(n, k);
+  w.append_frame(static_cast<std::int64_t>(10 * k), s.t, s, synthetic_labels(n, k));
+  w.append_observables(static_cast<std::int64_t>(10 * k), s.t, synthetic_stats(k));
+  w.commit();
+}
+
+TrajectoryHeader header(std::size_t n) {
+  TrajectoryHeader h;
+  h.particles = n;
+  h.periodic_x = true;
+  h.Lx = kL;
+  h.Ly = kL / 2;
+  h.scenario_yaml = "scenario: synthetic\nrun: {t_end: 1}\n";
+  h.author = "test";
+  return h;
+}
+
+// Every readable sample holds exactly what was written.
+void check_samples(const TrajectoryReader& r, std::size_t n) {
+  const auto steps = r.frame_steps();
+  const auto times = r.frame_times();
+  REQUIRE(steps.size() == r.frames());
+  Eigen::ArrayXd x, y, vx, vy;
+  for (std::size_t k = 0; k < r.frames(); ++k) {
+    const State s = synthetic_state(n, k);
+    CHECK(steps[k] == static_cast<std::int64_t>(10 * k));
+    CHECK(times[k] == s.t);
+    r.positions(k, x, y);
+    r.velocities(k, vx, vy);
+    const auto labels = r.aggregates(k);
+    for (std::size_t i = 0; i < n; ++i) {
+      const auto j = static_cast<Eigen::Index>(i);
+      CHECK(x[j] == wrapped(s.x[j]));
+      CHECK(y[j] == s.y[j]);
+      CHECK(vx[j] == s.vx[j]);
+      CHECK(vy[j] == s.vy[j]);
+      CHECK(labels[i] == synthetic_labels(n, k)[i]);
+    }
+  }
+  const auto n_p = r.observable("n_p"), n_p2 = r.observable("n_p2");
+  const auto n_agg = r.observable("n_aggregates"), largest = r.observable("largest_aggregate");
+  const auto osteps = r.observable_steps();
+  REQUIRE(n_p.size() == r.samples());
+  for (std::size_t k = 0; k < r.samples(); ++k) {
+    const ClusterStats c = synthetic_stats(k);
+    CHECK(n_p[k] == static_cast<std::int64_t>(c.n_p));
+    CHECK(n_p2[k] == static_cast<std::int64_t>(c.n_p2));
+    CHECK(n_agg[k] == static_cast<std::int64_t>(c.n_aggregates));
+    CHECK(largest[k] == static_cast<std::int64_t>(c.largest));
+    CHECK(osteps[k] == static_cast<std::int64_t>(10 * k));
+  }
+}
+
+}  // namespace
+
+TEST_CASE("a trajectory reads back exactly what was written - x wrapped into the box") {
+  TempDir dir;
+  const std::string path = dir.file("trajectory.h5");
+  const std::size_t n = 7;
+  {
+    TrajectoryWriter w(path, header(n));
+    for (std::size_t k = 0; k < 5; ++k) write_sample(w, n, k);
+    CHECK(w.samples() == 5);
+    CHECK(w.frames() == 5);
+    w.close();
+  }
+  TrajectoryReader r(path);
+  CHECK(r.particles() == n);
+  CHECK(r.frames() == 5);
+  CHECK(r.samples() == 5);
+  CHECK(r.periodic_x());
+  CHECK(r.Lx() == kL);
+  CHECK(r.Ly() == kL / 2);
+  CHECK(r.scenario_yaml() == header(n).scenario_yaml);
+  CHECK(r.version() == COAGULUM_VERSION);
+  CHECK(r.creator_version() == COAGULUM_VERSION);
+  check_samples(r, n);
+  Eigen::ArrayXd x, y;
+  CHECK_THROWS_AS(r.positions(5, x, y), Error);
+  CHECK_THROWS_AS(r.observable("nonsense"), Error);
+}
+
+TEST_CASE("h5py reads the layout that scripts rely on") {
+  // Debian's python3 with h5py (TOOLCHAIN.md); skipped where it is missing.
+  if (std::system("/usr/bin/python3 -c 'import h5py' >/dev/null 2>&1") != 0) {
+    MESSAGE("no /usr/bin/python3 with h5py: skipped");
+    return;
+  }
+  TempDir dir;
+  const std::string path = dir.file("trajectory.h5");
+  const std::size_t n = 7;
+  {
+    TrajectoryWriter w(path, header(n));
+    for (std::size_t k = 0; k < 3; ++k) write_sample(w, n, k);
+  }
+  const std::string script = dir.file("check.py");
+  std::ofstream(script) << R"(import sys, h5py, numpy as np
+f = h5py.File(sys.argv[1], 'r')
+assert list(f['h5md'].attrs['version']) == [1, 1]
+assert f['h5md/creator'].attrs['name'] == 'coagulum'
+assert f['h5md/author'].attrs['name'] == 'test'
+box = f['particles/all/box']
+assert box.attrs['dimension'] == 2
+assert list(box.attrs['boundary']) == ['periodic', 'none']
+assert np.allclose(box['edges'][()], [1.5e-6, 0.75e-6], rtol=0, atol=0)
+pos = f['particles/all/position']
+assert pos['value'].shape == (3, 7, 2) and pos['value'].dtype == np.float64
+assert pos['step'].dtype == np.int64 and list(pos['step'][()]) == [0, 10, 20]
+assert pos['time'][2] == 2e-9
+assert (pos['value'][:, :, 0] >= 0).all() and (pos['value'][:, :, 0] < 1.5e-6).all()
+assert f['particles/all/velocity/value'][1, 3, 0] == 1e-3 + 3
+agg = f['particles/all/aggregate/value']
+assert agg.shape == (3, 7) and agg.dtype == np.int32 and agg[2, 0] == 2
+for o in ['n_p', 'n_p2', 'n_aggregates', 'largest_aggregate']:
+    assert f['observables/' + o + '/value'].shape == (3,)
+assert list(f['observables/n_p/value'][()]) == [0, 2, 4]
+assert f['parameters/scenario_yaml'].asstr()[()].startswith('scenario: synthetic')
+assert f['parameters'].attrs['samples'] == 3
+print('ok')
+)";
+  CHECK(std::system(("/usr/bin/python3 " + script + " " + path).c_str()) == 0);
+}
+
+TEST_CASE("a free-space trajectory has no box edges and unwrapped x") {
+  TempDir dir;
+  const std::string path = dir.file("free.h5");
+  TrajectoryHeader h;
+  h.particles = 2;
+  {
+    TrajectoryWriter w(path, h);
+    State s;
+    s.resize(2);
+    s.x << -3e-6, 5e-6;
+    w.append_frame(0, 0.0, s, {0, 1});
+    w.append_observables(0, 0.0, ClusterStats{});
+    w.commit();
+  }
+  TrajectoryReader r(path);
+  CHECK_FALSE(r.periodic_x());
+  CHECK(r.Lx() == 0);
+  Eigen::ArrayXd x, y;
+  r.positions(0, x, y);
+  CHECK(x[0] == -3e-6);
+  CHECK(x[1] == 5e-6);
+}
+
+TEST_CASE("reopening cuts every series back and appends after the kept samples") {
+  TempDir dir;
+  const std::string path = dir.file("trajectory.h5");
+  const std::size_t n = 5;
+  {
+    TrajectoryWriter w(path, header(n));
+    for (std::size_t k = 0; k < 6; ++k) write_sample(w, n, k);
+  }
+  {
+    auto w = TrajectoryWriter::reopen(path, 3, 3);
+    CHECK(w->samples() == 3);
+    write_sample(*w, n, 3);
+    w->close();
+  }
+  {
+    TrajectoryReader r(path);
+    CHECK(r.frames() == 4);
+    CHECK(r.samples() == 4);
+    check_samples(r, n);
+  }
+  CHECK_THROWS_WITH_AS(TrajectoryWriter::reopen(path, 9, 9), doctest::Contains("fewer"), Error);
+}
+
+TEST_CASE("a writer killed at any moment leaves a file readable up to its last sample") {
+  // Kill the writer at several moments, each a few samples after it reported
+  // the one before: mid-write, mid-flush or in between.
+  for (int trial = 0; trial < 4; ++trial) {
+    TempDir dir;
+    const std::string path = dir.file("trajectory.h5");
+    const std::size_t n = 40;
+    int pipe_fd[2];
+    REQUIRE(::pipe(pipe_fd) == 0);
+    const pid_t child = ::fork();
+    REQUIRE(child >= 0);
+    if (child == 0) {
+      ::close(pipe_fd[0]);
+      try {
+        TrajectoryWriter w(path, header(n));
+        for (std::size_t k = 0;; ++k) {
+          write_sample(w, n, k);
+          const std::uint32_t done = static_cast<std::uint32_t>(k + 1);
+          if (::write(pipe_fd[1], &done, sizeof done) != sizeof done) ::_exit(3);
+        }
+      } catch (...) {
+        ::_exit(2);
+      }
+    }
+    ::close(pipe_fd[1]);
+    std::uint32_t reported = 0;
+    const std::uint32_t wanted = 20 + 7 * static_cast<std::uint32_t>(trial);
+    while (reported < wanted) REQUIRE(::read(pipe_fd[0], &reported, sizeof reported) > 0);
+    ::kill(child, SIGKILL);
+    int status = 0;
+    ::waitpid(child, &status, 0);
+    ::close(pipe_fd[0]);
+    REQUIRE(WIFSIGNALED(status));
+    CHECK(WTERMSIG(status) == SIGKILL);
+
+    TrajectoryReader r(path);
+    CHECK(r.samples() >= reported);
+    CHECK(r.frames() >= reported);
+    check_samples(r, n);
+    if (trial == 0 && std::system("/usr/bin/python3 -c 'import h5py' >/dev/null 2>&1") == 0) {
+      const std::string cmd =
+          "/usr/bin/python3 -c \"import sys, h5py; f = h5py.File(sys.argv[1], 'r'); "
+          "v = f['particles/all/position/value'][:]; "
+          "sys.exit(0 if v.shape[0] >= int(sys.argv[2]) else 1)\" " +
+          path + " " + std::to_string(reported);
+      CHECK(std::system(cmd.c_str()) == 0);
+    }
+  }
+}
+
+TEST_CASE("a full disk stops the writer with a clear error and the file stays readable") {
+  // The child may write files of at most 1 MiB (RLIMIT_FSIZE): writes past
+  // that fail with EFBIG, as they would on a full disk with ENOSPC.
+  TempDir dir;
+  const std::string path = dir.file("trajectory.h5");
+  const std::string message = dir.file("message.txt");
+  const std::size_t n = 200;
+  const pid_t child = ::fork();
+  REQUIRE(child >= 0);
+  if (child == 0) {
+    ::signal(SIGXFSZ, SIG_IGN);
+    rlimit lim{1024 * 1024, 1024 * 1024};
+    if (::setrlimit(RLIMIT_FSIZE, &lim) != 0) ::_exit(4);
+    int code = 1;
+    std::string what;
+    try {
+      TrajectoryWriter w(path, header(n));
+      for (std::size_t k = 0; k < 100000; ++k) write_sample(w, n, k);
+    } catch (const Error& e) {
+      what = e.what();
+      code = 0;
+    }
+    std::ofstream(message) << what;
+    ::_exit(code);
+  }
+  int status = 0;
+  ::waitpid(child, &status, 0);
+  REQUIRE(WIFEXITED(status));
+  REQUIRE(WEXITSTATUS(status) == 0);
+  std::ifstream in(message);
+  const std::string what((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  INFO(what);
+  CHECK(what.find(path) != std::string::npos);
+  CHECK(what.find("File too large") != std::string::npos);
+
+  TrajectoryReader r(path);
+  CHECK(r.samples() >= 5);
+  check_samples(r, n);
+}
+
+TEST_CASE("a trajectory that cannot be created says where and why") {
+  TempDir dir;
+  const std::string blocker = dir.file("a_file");
+  std::ofstream(blocker) << "not a directory";
+  const std::string path = blocker + "/trajectory.h5";
+  CHECK_THROWS_WITH_AS(TrajectoryWriter(path, header(3)), doctest::Contains(path.c_str()), Error);
+  CHECK_THROWS_WITH_AS(TrajectoryWriter(path, header(3)), doctest::Contains("Not a directory"),
+                       Error);
+  CHECK_THROWS_WITH_AS(TrajectoryWriter(dir.file("missing/trajectory.h5"), header(3)),
+                       doctest::Contains("No such file or directory"), Error);
+  if (::geteuid() != 0) {  // root writes anywhere
+    const fs::path ro = dir.path / "read_only";
+    fs::create_directory(ro);
+    fs::permissions(ro, fs::perms::owner_read | fs::perms::owner_exec);
+    CHECK_THROWS_WITH_AS(TrajectoryWriter((ro / "t.h5").string(), header(3)),
+                         doctest::Contains("Permission denied"), Error);
+    fs::permissions(ro, fs::perms::owner_all);
+  }
+  CHECK_THROWS_WITH_AS(TrajectoryReader(dir.file("absent.h5")), doctest::Contains("no such file"),
+                       Error);
+  CHECK_THROWS_WITH_AS(TrajectoryReader{blocker}, doctest::Contains(blocker.c_str()), Error);
+}
+
+TEST_CASE("a checkpoint reads back bit for bit and replaces the old one whole") {
+  TempDir dir;
+  const std::string path = dir.file("checkpoint.h5");
+  Checkpoint c;
+  c.scenario_yaml = "scenario: x\n";
+  c.integrator_kind = "verlet";
+  c.threads = 3;
+  c.samples = 12;
+  c.frames = 4;
+  c.steps = 123456789012ULL;
+  c.rhs_evaluations = 987654321098ULL;
+  c.wall_s = 1.25;
+  c.state = synthetic_state(6, 3);
+  c.state.omega << 1, -2, 3.5, 1e-300, -0.0, 7;
+  c.contacts = {{0, 1, 0}, {2, 5, 3}};
+  c.history = {0.1, 0.2, 0.3, 1e-12, -4, 5};
+  c.integrator_state = {1, 2, 3, std::nextafter(1.0, 2.0)};
+  for (std::size_t k = 0; k < 12; ++k)
+    c.series.push_back({1e-9 * static_cast<double>(k), synthetic_stats(k)});
+  write_checkpoint(path, c);
+  CHECK_FALSE(fs::exists(path + ".tmp"));
+  c.samples = 13;  // a second checkpoint replaces the first
+  write_checkpoint(path, c);
+  const Checkpoint d = read_checkpoint(path);
+  CHECK(d.scenario_yaml == c.scenario_yaml);
+  CHECK(d.integrator_kind == "verlet");
+  CHECK(d.threads == 3);
+  CHECK(d.samples == 13);
+  CHECK(d.frames == 4);
+  CHECK(d.steps == c.steps);
+  CHECK(d.rhs_evaluations == c.rhs_evaluations);
+  CHECK(d.wall_s == c.wall_s);
+  CHECK(d.state.t == c.state.t);
+  CHECK((d.state.x == c.state.x).all());
+  CHECK((d.state.y == c.state.y).all());
+  CHECK((d.state.vx == c.state.vx).all());
+  CHECK((d.state.vy == c.state.vy).all());
+  CHECK((d.state.omega == c.state.omega).all());
+  REQUIRE(d.contacts.size() == 2);
+  CHECK(d.contacts[1].i == 2);
+  CHECK(d.contacts[1].j == 5);
+  CHECK(d.contacts[1].offset == 3);
+  CHECK(d.history == c.history);
+  CHECK(d.integrator_state == c.integrator_state);
+  REQUIRE(d.series.size() == 12);
+  CHECK(d.series[7].t == c.series[7].t);
+  CHECK(d.series[7].s.n_p == 14);
+  CHECK(d.series[7].s.largest == 8);
+
+  Checkpoint empty;
+  empty.state.resize(0);
+  write_checkpoint(path, empty);
+  CHECK(read_checkpoint(path).contacts.empty());
+  CHECK_THROWS_WITH_AS(read_checkpoint(dir.file("none.h5")), doctest::Contains("no such file"),
+                       Error);
+  CHECK_THROWS_WITH_AS(write_checkpoint(dir.file("missing/checkpoint.h5"), c),
+                       doctest::Contains("checkpoint"), Error);
+}
