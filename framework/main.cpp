@@ -33,9 +33,6 @@ std::string fmt_default(const ParamSpec& p) {
 }
 
 void print_plugins(bool markdown) {
-  const char* kinds[] = {"normal",   "contact", "contact_term", "wall",
-                         "particle", "domain",  "integrator"};
-  (void)kinds;
   for (const PluginInfo* p : Registry::global().all()) {
     if (markdown) {
       fmt::print("## `{}`\n\n{} — *{}*, {}\n\n", p->name, p->doc, kind_name(p->kind), p->origin);

@@ -12,11 +12,14 @@ class Vdw final : public NormalTerm {
   Vdw(const Params& p, const Medium& m) : A_H_(p["A_H"]), R_(m.R_p), h_cut_(p["h_cut"]) {}
 
   // eq 7 with u = h + 2R and x = (2R/u)^2:
-  // U = -(A_H/6) [x / (2(1 - x)) + x/2 + ln(1 - x)].
+  // U = -(A_H/6) [x / (2(1 - x)) + x/2 + ln(1 - x)], where 1 - x = h (h + 4R) / u^2
+  // is formed directly so that it keeps its digits near contact.
   double energy(double h) const override {
     const double u = h + 2 * R_;
     const double x = 4 * R_ * R_ / (u * u);
-    return -(A_H_ / 6) * (0.5 * x / (1 - x) + 0.5 * x + std::log1p(-x));
+    const double one_minus_x = h * (h + 4 * R_) / (u * u);
+    const double log_term = x < 0.5 ? std::log1p(-x) : std::log(one_minus_x);
+    return -(A_H_ / 6) * (0.5 * x / one_minus_x + 0.5 * x + log_term);
   }
   // -dU/dh = -(32/3) A_H R^6 / (u^3 h^2 (h + 4R)^2).
   double force(double h) const override {

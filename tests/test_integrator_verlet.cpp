@@ -42,8 +42,14 @@ TEST_CASE("verlet refuses a step beyond the stability limit - and beyond max_dt_
   CHECK_THROWS_WITH_AS(
       test::conservative_bounce("{kind: verlet, dt: 1e-10, max_dt_omega: 0.1}", {}),
       doctest::Contains("max_dt_omega"), Error);
-  // A contact stiffer than the static scan assumed is caught while it happens.
+  // A scene stiffer than max_dt_omega allows is refused before it starts.
   CHECK_THROWS_WITH_AS(test::conservative_bounce("{kind: verlet, dt: 1e-11, max_dt_omega: 0.1}",
                                                  {"material.gamma=30e-3"}, true),
-                       doctest::Contains("dt omega"), Error);
+                       doctest::Contains("pair stiffness"), Error);
+  // A hard collision compresses the contact beyond the static scan, where the
+  // JKR branch is stiffer than anything the scan saw (E = 1 GPa, Pe = 20000: the
+  // scan's rate is 5.0e9 1/s, dt omega = 0.050): caught while it happens.
+  const Scenario sc = test::collision_scenario("{kind: verlet, dt: 1e-11, max_dt_omega: 0.055}",
+                                               {"material.E=1e9"});
+  CHECK_THROWS_WITH_AS(collide(sc, 20000), doctest::Contains("contact stiffness"), Error);
 }
