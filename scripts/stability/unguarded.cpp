@@ -127,12 +127,14 @@ class Rk4Unguarded final : public Integrator {
 };
 
 const Registrar<Integrator> verlet_registrar{
-    {"verlet_unguarded", "velocity Verlet without the step guard (stability measurements only)",
+    {"verlet_unguarded",
+     "velocity Verlet without the step guard (stability measurements only)",
      {{positive("dt", "s", 1e-10, "time step")}}},
     [](const Params& p, const Medium& m) { return std::make_unique<VerletUnguarded>(p, m); }};
 
 const Registrar<Integrator> rk4_registrar{
-    {"rk4_unguarded", "classical rk4 without the step guard (stability measurements only)",
+    {"rk4_unguarded",
+     "classical rk4 without the step guard (stability measurements only)",
      {{positive("dt", "s", 1e-11, "time step")}}},
     [](const Params& p, const Medium&) { return std::make_unique<Rk4Unguarded>(p); }};
 
