@@ -183,19 +183,25 @@ void Scene::compute(const State& s, const double* hist, Forces& f, double* hist_
   }
   // Each thread sums into its own buffer over a static share of the rows; the
   // buffers are then added in thread order, so a run is reproducible at a given
-  // thread count and differs across thread counts only by round-off.
+  // thread count and differs across thread counts only by round-off. The team
+  // may be smaller than asked for (OMP_THREAD_LIMIT, a nested region, dynamic
+  // adjustment): only the buffers of the threads that ran are added.
   thread_forces_.resize(static_cast<std::size_t>(threads));
+  int team = 1;
 #pragma omp parallel num_threads(threads)
   {
-    Forces& mine = thread_forces_[static_cast<std::size_t>(omp_get_thread_num())];
+    const int me = omp_get_thread_num();
+    if (me == 0) team = omp_get_num_threads();
+    Forces& mine = thread_forces_[static_cast<std::size_t>(me)];
     mine.reset(n);
 #pragma omp for schedule(static)
     for (std::size_t i = 0; i < rows; ++i) pair_row(s, i, hist, hist_rate, mine);
   }
-  for (const Forces& t : thread_forces_) {
-    f.fx += t.fx;
-    f.fy += t.fy;
-    f.torque += t.torque;
+  for (int t = 0; t < team; ++t) {
+    const Forces& b = thread_forces_[static_cast<std::size_t>(t)];
+    f.fx += b.fx;
+    f.fy += b.fy;
+    f.torque += b.torque;
   }
 }
 
