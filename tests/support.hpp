@@ -1,5 +1,9 @@
 #pragma once
 // Helpers shared by the tests.
+#include <unistd.h>
+
+#include <atomic>
+#include <filesystem>
 #include <memory>
 #include <string>
 
@@ -16,5 +20,24 @@ inline std::unique_ptr<Scene> scene_from(const std::string& yaml, bool place = f
 inline std::string source_path(const std::string& rel) {
   return std::string(COAGULUM_SOURCE_DIR) + "/" + rel;
 }
+
+// A fresh directory, removed again at the end of the test.
+struct TempDir {
+  std::filesystem::path path;
+  explicit TempDir(const std::string& prefix = "coagulum-test") {
+    static std::atomic<int> counter{0};
+    path = std::filesystem::temp_directory_path() /
+           (prefix + "-" + std::to_string(::getpid()) + "-" + std::to_string(counter++));
+    std::filesystem::remove_all(path);
+    std::filesystem::create_directories(path);
+  }
+  ~TempDir() {
+    std::error_code ec;
+    std::filesystem::remove_all(path, ec);
+  }
+  TempDir(const TempDir&) = delete;
+  TempDir& operator=(const TempDir&) = delete;
+  std::string sub(const std::string& name) const { return (path / name).string(); }
+};
 
 }  // namespace coagulum::test

@@ -17,28 +17,14 @@
 
 #include "framework/error.hpp"
 #include "framework/h5md.hpp"
+#include "tests/support.hpp"
 
 using namespace coagulum;
 namespace fs = std::filesystem;
 
 namespace {
 
-// A fresh directory, removed again at the end of the test.
-struct TempDir {
-  fs::path path;
-  TempDir() {
-    static std::atomic<int> counter{0};
-    path = fs::temp_directory_path() /
-           ("coagulum-h5md-" + std::to_string(::getpid()) + "-" + std::to_string(counter++));
-    fs::remove_all(path);
-    fs::create_directories(path);
-  }
-  ~TempDir() {
-    std::error_code ec;
-    fs::remove_all(path, ec);
-  }
-  std::string file(const std::string& name) const { return (path / name).string(); }
-};
+using test::TempDir;
 
 constexpr double kL = 1.5e-6;
 
@@ -133,7 +119,7 @@ void check_samples(const TrajectoryReader& r, std::size_t n) {
 
 TEST_CASE("a trajectory reads back exactly what was written - x wrapped into the box") {
   TempDir dir;
-  const std::string path = dir.file("trajectory.h5");
+  const std::string path = dir.sub("trajectory.h5");
   const std::size_t n = 7;
   {
     TrajectoryWriter w(path, header(n));
@@ -165,13 +151,13 @@ TEST_CASE("h5py reads the layout that scripts rely on") {
     return;
   }
   TempDir dir;
-  const std::string path = dir.file("trajectory.h5");
+  const std::string path = dir.sub("trajectory.h5");
   const std::size_t n = 7;
   {
     TrajectoryWriter w(path, header(n));
     for (std::size_t k = 0; k < 3; ++k) write_sample(w, n, k);
   }
-  const std::string script = dir.file("check.py");
+  const std::string script = dir.sub("check.py");
   std::ofstream(script) << R"(import sys, h5py, numpy as np
 f = h5py.File(sys.argv[1], 'r')
 assert list(f['h5md'].attrs['version']) == [1, 1]
@@ -201,7 +187,7 @@ print('ok')
 
 TEST_CASE("a free-space trajectory has no box edges and unwrapped x") {
   TempDir dir;
-  const std::string path = dir.file("free.h5");
+  const std::string path = dir.sub("free.h5");
   TrajectoryHeader h;
   h.particles = 2;
   {
@@ -224,7 +210,7 @@ TEST_CASE("a free-space trajectory has no box edges and unwrapped x") {
 
 TEST_CASE("reopening cuts every series back and appends after the kept samples") {
   TempDir dir;
-  const std::string path = dir.file("trajectory.h5");
+  const std::string path = dir.sub("trajectory.h5");
   const std::size_t n = 5;
   {
     TrajectoryWriter w(path, header(n));
@@ -250,7 +236,7 @@ TEST_CASE("a writer killed at any moment leaves a file readable up to its last s
   // the one before: mid-write, mid-flush or in between.
   for (int trial = 0; trial < 4; ++trial) {
     TempDir dir;
-    const std::string path = dir.file("trajectory.h5");
+    const std::string path = dir.sub("trajectory.h5");
     const std::size_t n = 40;
     int pipe_fd[2];
     REQUIRE(::pipe(pipe_fd) == 0);
@@ -299,8 +285,8 @@ TEST_CASE("a full disk stops the writer with a clear error and the file stays re
   // The child may write files of at most 1 MiB (RLIMIT_FSIZE): writes past
   // that fail with EFBIG, as they would on a full disk with ENOSPC.
   TempDir dir;
-  const std::string path = dir.file("trajectory.h5");
-  const std::string message = dir.file("message.txt");
+  const std::string path = dir.sub("trajectory.h5");
+  const std::string message = dir.sub("message.txt");
   const std::size_t n = 200;
   const pid_t child = ::fork();
   REQUIRE(child >= 0);
@@ -337,13 +323,13 @@ TEST_CASE("a full disk stops the writer with a clear error and the file stays re
 
 TEST_CASE("a trajectory that cannot be created says where and why") {
   TempDir dir;
-  const std::string blocker = dir.file("a_file");
+  const std::string blocker = dir.sub("a_file");
   std::ofstream(blocker) << "not a directory";
   const std::string path = blocker + "/trajectory.h5";
   CHECK_THROWS_WITH_AS(TrajectoryWriter(path, header(3)), doctest::Contains(path.c_str()), Error);
   CHECK_THROWS_WITH_AS(TrajectoryWriter(path, header(3)), doctest::Contains("Not a directory"),
                        Error);
-  CHECK_THROWS_WITH_AS(TrajectoryWriter(dir.file("missing/trajectory.h5"), header(3)),
+  CHECK_THROWS_WITH_AS(TrajectoryWriter(dir.sub("missing/trajectory.h5"), header(3)),
                        doctest::Contains("No such file or directory"), Error);
   if (::geteuid() != 0) {  // root writes anywhere
     const fs::path ro = dir.path / "read_only";
@@ -353,14 +339,14 @@ TEST_CASE("a trajectory that cannot be created says where and why") {
                          doctest::Contains("Permission denied"), Error);
     fs::permissions(ro, fs::perms::owner_all);
   }
-  CHECK_THROWS_WITH_AS(TrajectoryReader(dir.file("absent.h5")), doctest::Contains("no such file"),
+  CHECK_THROWS_WITH_AS(TrajectoryReader(dir.sub("absent.h5")), doctest::Contains("no such file"),
                        Error);
   CHECK_THROWS_WITH_AS(TrajectoryReader{blocker}, doctest::Contains(blocker.c_str()), Error);
 }
 
 TEST_CASE("a checkpoint reads back bit for bit and replaces the old one whole") {
   TempDir dir;
-  const std::string path = dir.file("checkpoint.h5");
+  const std::string path = dir.sub("checkpoint.h5");
   Checkpoint c;
   c.scenario_yaml = "scenario: x\n";
   c.integrator_kind = "verlet";
@@ -411,8 +397,8 @@ TEST_CASE("a checkpoint reads back bit for bit and replaces the old one whole") 
   empty.state.resize(0);
   write_checkpoint(path, empty);
   CHECK(read_checkpoint(path).contacts.empty());
-  CHECK_THROWS_WITH_AS(read_checkpoint(dir.file("none.h5")), doctest::Contains("no such file"),
+  CHECK_THROWS_WITH_AS(read_checkpoint(dir.sub("none.h5")), doctest::Contains("no such file"),
                        Error);
-  CHECK_THROWS_WITH_AS(write_checkpoint(dir.file("missing/checkpoint.h5"), c),
+  CHECK_THROWS_WITH_AS(write_checkpoint(dir.sub("missing/checkpoint.h5"), c),
                        doctest::Contains("checkpoint"), Error);
 }

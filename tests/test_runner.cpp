@@ -21,27 +21,14 @@
 #include "framework/h5md.hpp"
 #include "framework/runner.hpp"
 #include "framework/scenario.hpp"
+#include "tests/support.hpp"
 
 using namespace coagulum;
 namespace fs = std::filesystem;
 
 namespace {
 
-struct TempDir {
-  fs::path path;
-  TempDir() {
-    static std::atomic<int> counter{0};
-    path = fs::temp_directory_path() /
-           ("coagulum-runner-" + std::to_string(::getpid()) + "-" + std::to_string(counter++));
-    fs::remove_all(path);
-    fs::create_directories(path);
-  }
-  ~TempDir() {
-    std::error_code ec;
-    fs::remove_all(path, ec);
-  }
-  std::string sub(const std::string& name) const { return (path / name).string(); }
-};
+using test::TempDir;
 
 // 57 particles in a 1.5 um x 0.75 um shear cell, all nine force plug-ins, a
 // weak double layer so that doublets (with sliding and rolling springs) form
