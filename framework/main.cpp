@@ -1,5 +1,6 @@
 // coagulum: the command line.
 #include <fmt/format.h>
+#include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
 
 #include <CLI/CLI.hpp>
@@ -137,6 +138,8 @@ int main(int argc, char** argv) {
   spdlog::set_level(quiet     ? spdlog::level::err
                     : verbose ? spdlog::level::debug
                               : spdlog::level::info);
+  // Logs and progress go to stderr, results to stdout.
+  spdlog::set_default_logger(spdlog::stderr_color_mt("coagulum"));
   spdlog::set_pattern("%^[%l]%$ %v");
 
   try {
