@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <unordered_map>
 #ifdef _OPENMP
@@ -266,37 +267,43 @@ bool Scene::end_step() {
   const ContactModel* cm = profile_->contact();
   if (!cm) return false;
   const double h_x = profile_->h_x();
-  std::unordered_map<std::uint64_t, std::size_t> old;
-  for (const Contact& c : contacts_) old.emplace(pair_key(c.i, c.j), c.offset);
-  std::vector<Contact> now;
-  std::vector<double> hist;
+  // The next contact list, its history and index are built in scratch storage
+  // kept between steps (no allocation once it has grown), then swapped in.
+  std::vector<Contact>& now = next_contacts_;
+  std::vector<double>& hist = next_history_;
+  auto& index = next_index_;
+  now.clear();
+  hist.clear();
+  index.clear();
   bool changed = false;
   const ContactConstants& cc = cm->constants();
   for_each_pair(state, h_x, [&](std::size_t i, std::size_t j, double dx, double dy, double r) {
     const double h = r - 2 * medium_.R_p;
     if (h >= h_x) return;
     Contact c{static_cast<std::uint32_t>(i), static_cast<std::uint32_t>(j), hist.size()};
-    auto it = old.find(pair_key(i, j));
+    auto it = contact_index_.find(pair_key(i, j));
     for (int k = 0; k < history_size_; ++k)
-      hist.push_back(it != old.end() ? history[it->second + k] : 0.0);
-    if (it == old.end()) changed = true;
+      hist.push_back(it != contact_index_.end() ? history[it->second + k] : 0.0);
+    if (it == contact_index_.end()) changed = true;
     if (history_size_ > 0) {
       const ContactGeom g = cm->geometry(h);
       const PairKinematics k = kinematics(state, i, j, dx / r, dy / r, 0.5 * r, cc.R_star);
       for (std::size_t t = 0; t < contact_terms_.size(); ++t) {
         double* hp = hist.data() + c.offset + history_offsets_[t];
-        const std::vector<double> before(hp, hp + contact_terms_[t]->history_size());
+        const int m = contact_terms_[t]->history_size();
+        std::array<double, kMaxHistory> before;
+        std::copy(hp, hp + m, before.begin());
         contact_terms_[t]->project_history(g, cc, k, hp);
-        if (!std::equal(before.begin(), before.end(), hp)) changed = true;
+        if (!std::equal(hp, hp + m, before.begin())) changed = true;
       }
     }
+    index.emplace(pair_key(i, j), c.offset);
     now.push_back(c);
   });
   if (now.size() != contacts_.size()) changed = true;
-  contacts_ = std::move(now);
-  history = std::move(hist);
-  contact_index_.clear();
-  for (const Contact& c : contacts_) contact_index_.emplace(pair_key(c.i, c.j), c.offset);
+  std::swap(contacts_, next_contacts_);
+  std::swap(history, next_history_);
+  std::swap(contact_index_, next_index_);
   return changed;
 }
 

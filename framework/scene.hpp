@@ -105,6 +105,10 @@ class Scene {
   int history_size_ = 0;
   std::vector<Contact> contacts_;
   std::unordered_map<std::uint64_t, std::size_t> contact_index_;  // (i << 32 | j) -> offset
+  // Scratch for end_step, kept to avoid allocating every step.
+  std::vector<Contact> next_contacts_;
+  std::vector<double> next_history_;
+  std::unordered_map<std::uint64_t, std::size_t> next_index_;
   double mass_ = 0, inertia_ = 0;
   mutable std::uint64_t rhs_evaluations_ = 0;
   static constexpr int kMaxHistory = 16;
