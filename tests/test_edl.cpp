@@ -101,35 +101,7 @@ TEST_CASE(
     "edl: force-shifted at h_cut matches the reference and is exactly zero at and beyond h_cut") {
   const double h_cut = 30e-9;
   const auto p = profile_of(make_edl());
-  const ref::Table t("terms.csv");
-  double U_c = 0, F_c = 0;
-  bool found = false;
-  for (std::size_t r = 0; r < t.size(); ++r)
-    if (t.text(r, "term") == "edl" && t.num(r, "h") == h_cut) {
-      U_c = t.num(r, "U");
-      F_c = t.num(r, "F");
-      found = true;
-    }
-  REQUIRE(found);
-  int n = 0;
-  for (std::size_t r = 0; r < t.size(); ++r) {
-    if (t.text(r, "term") != "edl") continue;
-    const double h = t.num(r, "h");
-    CAPTURE(h);
-    if (h >= h_cut) {
-      CHECK(p->noncontact_energy(h) == 0.0);
-      CHECK(p->noncontact_force(h) == 0.0);
-      continue;
-    }
-    // Floors for the cancellation in U_s = U - U_c + (h - h_c) F_c and in
-    // F_s = F - F_c: raw_rtol of the energy parts (the raw term's own accuracy)
-    // and 1e-14 (45 ulps) of the force parts.
-    const double sU = std::fabs(t.num(r, "U")) + std::fabs(U_c) + std::fabs((h - h_cut) * F_c);
-    const double sF = std::fabs(t.num(r, "F")) + std::fabs(F_c);
-    CHECK(ref::near(p->noncontact_energy(h), t.num(r, "U_shifted"), raw_rtol, raw_rtol * sU));
-    CHECK(ref::near(p->noncontact_force(h), t.num(r, "F_shifted"), raw_rtol, 1e-14 * sF));
-    ++n;
-  }
+  const int n = ref::check_shift_against_reference(*p, "edl", h_cut, raw_rtol);
   CHECK(n >= 15);
   for (double h : {h_cut, std::nextafter(h_cut, 1.0), 2 * h_cut, 1e-6}) {
     CHECK(p->noncontact_energy(h) == 0.0);

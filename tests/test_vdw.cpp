@@ -92,37 +92,7 @@ TEST_CASE(
     "vdw: force-shifted at h_cut matches the reference and is exactly zero at and beyond h_cut") {
   const double h_cut = 200e-9;
   const auto p = profile_of(make_vdw(h_cut));
-  const ref::Table t("terms.csv");
-  // Raw values at the cutoff (from the reference), for the round-off floor.
-  double U_c = 0, F_c = 0;
-  bool found = false;
-  for (std::size_t r = 0; r < t.size(); ++r)
-    if (t.text(r, "term") == "vdw" && t.num(r, "h") == h_cut) {
-      U_c = t.num(r, "U");
-      F_c = t.num(r, "F");
-      found = true;
-    }
-  REQUIRE(found);
-  int n = 0;
-  for (std::size_t r = 0; r < t.size(); ++r) {
-    if (t.text(r, "term") != "vdw") continue;
-    const double h = t.num(r, "h");
-    CAPTURE(h);
-    if (h >= h_cut) {
-      CHECK(p->noncontact_energy(h) == 0.0);
-      CHECK(p->noncontact_force(h) == 0.0);
-      continue;
-    }
-    // U_s = U - U_c + (h - h_c) F_c cancels to ~(h - h_c)^2 near the cutoff, so
-    // its error is that of its parts: the raw U carries up to raw_rtol of itself
-    // (eq 7's own cancellations, see above), the raw F a few ulps (a product).
-    // Floors: raw_rtol of the energy parts, 1e-14 (45 ulps) of the force parts.
-    const double sU = std::fabs(t.num(r, "U")) + std::fabs(U_c) + std::fabs((h - h_cut) * F_c);
-    const double sF = std::fabs(t.num(r, "F")) + std::fabs(F_c);
-    CHECK(ref::near(p->noncontact_energy(h), t.num(r, "U_shifted"), raw_rtol, raw_rtol * sU));
-    CHECK(ref::near(p->noncontact_force(h), t.num(r, "F_shifted"), raw_rtol, 1e-14 * sF));
-    ++n;
-  }
+  const int n = ref::check_shift_against_reference(*p, "vdw", h_cut, raw_rtol);
   CHECK(n >= 15);
   for (double h : {h_cut, std::nextafter(h_cut, 1.0), 1.5 * h_cut, 10 * h_cut}) {
     CHECK(p->noncontact_energy(h) == 0.0);

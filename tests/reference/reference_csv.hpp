@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "framework/profile.hpp"
 #include "tests/support.hpp"
 
 namespace coagulum::test::reference {
@@ -95,6 +96,43 @@ inline bool near(double got, double want, double rtol, double atol = 0) {
 // The relative difference, for messages.
 inline double rel_diff(double got, double want) {
   return want == 0 ? std::fabs(got) : std::fabs(got - want) / std::fabs(want);
+}
+
+// A force-shifted term of a profile against the reference's U_shifted and
+// F_shifted columns of terms.csv, below its cutoff, and exactly zero at and beyond
+// it. U_s = U - U_c + (h - h_c) F_c cancels to ~(h - h_c)^2 near the cutoff, so
+// its error is that of its parts: the raw U carries up to raw_rtol of itself,
+// the raw F a few ulps. Floors: raw_rtol of the energy parts, 1e-14 (45 ulps) of
+// the force parts. Returns the number of rows below the cutoff.
+inline int check_shift_against_reference(const NormalProfile& p, const std::string& term,
+                                         double h_cut, double raw_rtol) {
+  const Table t("terms.csv");
+  double U_c = 0, F_c = 0;
+  bool found = false;
+  for (std::size_t r = 0; r < t.size(); ++r)
+    if (t.text(r, "term") == term && t.num(r, "h") == h_cut) {
+      U_c = t.num(r, "U");
+      F_c = t.num(r, "F");
+      found = true;
+    }
+  REQUIRE(found);
+  int n = 0;
+  for (std::size_t r = 0; r < t.size(); ++r) {
+    if (t.text(r, "term") != term) continue;
+    const double h = t.num(r, "h");
+    CAPTURE(h);
+    if (h >= h_cut) {
+      CHECK(p.noncontact_energy(h) == 0.0);
+      CHECK(p.noncontact_force(h) == 0.0);
+      continue;
+    }
+    const double sU = std::fabs(t.num(r, "U")) + std::fabs(U_c) + std::fabs((h - h_cut) * F_c);
+    const double sF = std::fabs(t.num(r, "F")) + std::fabs(F_c);
+    CHECK(near(p.noncontact_energy(h), t.num(r, "U_shifted"), raw_rtol, raw_rtol * sU));
+    CHECK(near(p.noncontact_force(h), t.num(r, "F_shifted"), raw_rtol, 1e-14 * sF));
+    ++n;
+  }
+  return n;
 }
 
 }  // namespace coagulum::test::reference
