@@ -12,6 +12,7 @@ endif()
 option(COAGULUM_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(COAGULUM_OPENMP "Use OpenMP" ON)
 option(COAGULUM_TESTS "Build the tests" ON)
+option(COAGULUM_BENCH "Build the benchmark harness (bench/)" ON)
 
 if(COAGULUM_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
@@ -54,6 +55,10 @@ endif()
 
 add_executable(coagulum framework/main.cpp)
 target_link_libraries(coagulum PRIVATE coagulum_core CLI11::CLI11)
+
+if(COAGULUM_BENCH)
+  add_subdirectory(bench)
+endif()
 
 if(COAGULUM_TESTS)
   enable_testing()

@@ -28,6 +28,13 @@ std::vector<std::pair<std::string, std::string>> barrier_report(const Scene& sce
     r.emplace_back("h_primary_min", num(c.h_primary_min));
     r.emplace_back("U_primary_min_J", num(p.energy(c.h_primary_min)));
     r.emplace_back("U_primary_min_kT", num(p.energy(c.h_primary_min) / kT));
+    if (p.tabulated()) {
+      // numerics.pair_table against the analytic sum it replaces.
+      const NormalProfile::TableError e = p.table_error();
+      r.emplace_back("pair_table_max_error_N", num(e.max_abs));
+      r.emplace_back("pair_table_max_error_over_F_C", num(e.max_abs / c.F_C));
+      r.emplace_back("pair_table_max_error_at_h", num(e.at_h));
+    }
   }
   // eq 1 with alpha = 1, against the energy far apart (zero beyond the cutoffs).
   r.emplace_back("Pe_c_theory", num(b.U / (2 * kT)));

@@ -1,4 +1,5 @@
 #pragma once
+#include <cmath>
 #include <memory>
 #include <string>
 #include <vector>
@@ -29,6 +30,45 @@ class NormalProfile {
   double unshifted_energy(double h) const;
   double unshifted_force(double h) const;
 
+  // What the pair loop uses for h >= h_x: the non-contact force, from the table
+  // when one is built (tabulate), else noncontact_force.
+  double pair_force(double h) const {
+    if (table_F_.empty()) return noncontact_force(h);
+    const TableSegment* g = table_segments_.data();
+    for (std::size_t k = 1; k < table_segments_.size(); ++k)
+      if (h >= table_segments_[k].h0) g = &table_segments_[k];
+    // Octave blocks in q = (h - h0)/w + 1: block b covers q in [2^b, 2^(b+1))
+    // with table_per_block_ equal intervals.
+    const double q = (h - g->h0) * g->inv_w + 1.0;
+    if (!(q >= 1.0)) return noncontact_force(h);
+    int e;
+    const double m = std::frexp(q, &e);
+    const auto b = static_cast<std::size_t>(e - 1);
+    if (b >= g->blocks) return 0.0;  // beyond the range
+    const double u = (2 * m - 1) * static_cast<double>(table_per_block_);
+    auto k = static_cast<std::size_t>(u);
+    if (k >= table_per_block_) k = table_per_block_ - 1;
+    const double t = u - static_cast<double>(k);
+    const std::size_t n = g->offset + b * (table_per_block_ + 1) + k;
+    const double t2 = t * t, t3 = t2 * t;
+    return (2 * t3 - 3 * t2 + 1) * table_F_[n] + (t3 - 2 * t2 + t) * table_D_[n] +
+           (-2 * t3 + 3 * t2) * table_F_[n + 1] + (t3 - t2) * table_D_[n + 1];
+  }
+  // Tabulates the non-contact force from h_x to range() for pair_force (only
+  // in a scene with a contact model, which bounds h from below): cubic
+  // Hermite, one segment between consecutive term cutoffs (where the shifted
+  // force has a kink), each on blocks of doubling width (the first about
+  // `first_width` wide, adjusted so that the segment's end is a node),
+  // `per_block` intervals per block. 0: off.
+  void tabulate(int per_block, double first_width = 5e-11);
+  bool tabulated() const { return !table_F_.empty(); }
+  // The largest |pair_force - noncontact_force| over a grid 7 times finer than
+  // the table, N, and where it occurs.
+  struct TableError {
+    double max_abs = 0, at_h = 0, max_force = 0;
+  };
+  TableError table_error() const;
+
   // The joined profile.
   double energy(double h) const;
   double force(double h) const;
@@ -48,6 +88,15 @@ class NormalProfile {
   std::unique_ptr<ContactModel> contact_;
   double range_ = 0;
   double U_at_h_x_ = 0;
+  // pair_force's table: F and (node spacing) dF/dh per node, blocks of
+  // per_block + 1 nodes, segments of `blocks` blocks from `offset`.
+  struct TableSegment {
+    double h0 = 0, inv_w = 0;
+    std::size_t blocks = 0, offset = 0;
+  };
+  std::vector<TableSegment> table_segments_;
+  std::vector<double> table_F_, table_D_;
+  std::size_t table_per_block_ = 0;
 };
 
 }  // namespace coagulum

@@ -70,6 +70,16 @@ Schema analysis_schema() {
   return s;
 }
 
+Schema numerics_schema() {
+  Schema s;
+  ParamSpec table = ranged("pair_table", "intervals", 256, 0, 65536,
+                           "tabulate the non-contact pair force (cubic Hermite, this many "
+                           "intervals per octave of h - h_x from 0.05 nm); 0: analytic");
+  table.integer = true;
+  s.params = {table};
+  return s;
+}
+
 namespace {
 
 // Where to report a problem with map[key]: the value, or the key when the value
@@ -378,7 +388,7 @@ Scenario parse_scenario(const std::string& text, const std::string& source,
 
   const std::set<std::string> sections = {"scenario", "seed",         "material",   "fluid",
                                           "domain",   "interactions", "integrator", "run",
-                                          "plugins",  "analysis"};
+                                          "plugins",  "analysis",     "numerics"};
   std::map<std::string, YAML::Mark> top_keys;
   for (const auto& kv : root) {
     const auto name = v.key(kv.first, "", top_keys);
@@ -387,7 +397,7 @@ Scenario parse_scenario(const std::string& text, const std::string& source,
     if (!sections.count(key))
       v.error(kv.first, key,
               fmt::format("unknown section '{}'; expected one of: scenario, seed, material, fluid, "
-                          "domain, interactions, integrator, run, plugins, analysis",
+                          "domain, interactions, integrator, run, plugins, analysis, numerics",
                           key));
   }
 
@@ -533,6 +543,9 @@ Scenario parse_scenario(const std::string& text, const std::string& source,
     v.error(static_cast<const YAML::Node&>(root["analysis"])["growth_hi"], "analysis.growth_hi",
             fmt::format("{:g} must exceed growth_lo = {:g}", sc.analysis["growth_hi"],
                         sc.analysis["growth_lo"]));
+
+  res["numerics"] = YAML::Node(YAML::NodeType::Map);
+  sc.numerics = v.section(root["numerics"], "numerics", numerics_schema(), res["numerics"]);
 
   if (v.errors().empty()) {
     sc.medium = Medium::from(sc.material, sc.fluid);

@@ -26,6 +26,7 @@ struct Scenario {
   Params integrator;
   Params run;
   Params analysis;                            // the kinetic analysis (MODEL.md §4)
+  Params numerics;                            // how the forces are evaluated
   std::vector<std::string> plugin_libraries;  // as resolved paths
   YAML::Node resolved;                        // the whole scenario with defaults filled in
 
@@ -46,5 +47,6 @@ const char* builtin_scenario_text();
 // Schemas of the fixed sections, for `coagulum plugins` and the docs.
 Schema run_schema();
 Schema analysis_schema();
+Schema numerics_schema();
 
 }  // namespace coagulum

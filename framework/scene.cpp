@@ -5,7 +5,6 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <unordered_map>
 #ifdef _OPENMP
 #include <omp.h>
 #endif
@@ -29,6 +28,10 @@ Scene::Scene(Medium medium, std::unique_ptr<Domain> domain, std::unique_ptr<Norm
       walls_(domain_->walls()),
       mass_(medium.mass()),
       inertia_(medium.inertia()) {
+  set_exact_drag(false);
+  periodic_x_ = domain_->periodic_x();
+  Lx_ = domain_->Lx();
+  inv_Lx_ = periodic_x_ ? 1.0 / Lx_ : 0.0;
   for (const auto& t : contact_terms_) {
     history_offsets_.push_back(history_size_);
     history_size_ += t->history_size();
@@ -80,6 +83,7 @@ std::unique_ptr<Scene> Scene::build(const Scenario& sc, bool place) {
   } catch (const Error& e) {
     throw Error(fmt::format("{}: interactions: {}", sc.source, e.what()));
   }
+  profile->tabulate(static_cast<int>(sc.numerics["pair_table"]));
   std::unique_ptr<Domain> domain;
   try {
     domain = reg.make<Domain>(sc.domain_kind, sc.domain, sc.medium);
@@ -100,12 +104,36 @@ std::unique_ptr<Scene> Scene::build(const Scenario& sc, bool place) {
   return scene;
 }
 
-void Scene::separation(const State& s, std::size_t i, std::size_t j, double& dx, double& dy) const {
-  dx = s.x[j] - s.x[i];
-  dy = s.y[j] - s.y[i];
-  if (domain_->periodic_x()) {
-    const double L = domain_->Lx();
-    dx -= L * std::nearbyint(dx / L);
+Scene::LinearDrag Scene::linear_drag() const {
+  LinearDrag d;
+  for (const auto& t : particle_terms_) {
+    d.c_v += t->translational_coefficient();
+    d.c_w += t->rotational_coefficient();
+  }
+  return d;
+}
+
+void Scene::set_exact_drag(bool on) {
+  exact_drag_ = on;
+  force_particle_terms_.clear();
+  for (const auto& t : particle_terms_)
+    if (!on || (t->translational_coefficient() == 0 && t->rotational_coefficient() == 0))
+      force_particle_terms_.push_back(t.get());
+}
+
+void Scene::ensure_neighbors(const State& s) const {
+  neighbors_.ensure(s);
+  if (slots_build_ == neighbors_.builds()) return;
+  slots_build_ = neighbors_.builds();
+  pair_slot_.assign(neighbors_.pairs(), -1);
+  const std::uint32_t* base = neighbors_.begin(0);
+  for (std::size_t k = 0; k < contacts_.size(); ++k) {
+    const Contact& c = contacts_[k];
+    if (c.i >= neighbors_.rows()) continue;
+    const std::uint32_t* p = std::lower_bound(neighbors_.begin(c.i), neighbors_.end(c.i), c.j);
+    // A contact no longer in the list has moved apart by more than the skin:
+    // it is not evaluated, and end_step drops it.
+    if (p != neighbors_.end(c.i) && *p == c.j) pair_slot_[p - base] = static_cast<std::int32_t>(k);
   }
 }
 
@@ -113,7 +141,7 @@ void Scene::separation(const State& s, std::size_t i, std::size_t j, double& dx,
 // profile's range).
 template <class Visit>
 void Scene::for_each_pair(const State& s, double range, Visit&& visit) const {
-  neighbors_.ensure(s);
+  ensure_neighbors(s);
   const double r_max = 2 * medium_.R_p + range;
   const double r2_max = r_max * r_max;
   for (std::size_t i = 0; i < neighbors_.rows(); ++i)
@@ -127,10 +155,6 @@ void Scene::for_each_pair(const State& s, double range, Visit&& visit) const {
 }
 
 namespace {
-std::uint64_t pair_key(std::size_t i, std::size_t j) {
-  return (static_cast<std::uint64_t>(i) << 32) | static_cast<std::uint64_t>(j);
-}
-
 // Relative motion at the contact point. The contact point divides the centre
 // line in the ratio of the radii, so each lever arm is r/2 for equal particles:
 // rigid rotation of a pair then gives exactly zero slip.
@@ -152,12 +176,12 @@ void Scene::compute(const State& s, const double* hist, Forces& f, double* hist_
   f.reset(n);
   if (hist_rate) std::fill(hist_rate, hist_rate + history.size(), 0.0);
 
-  if (!particle_terms_.empty()) {
+  if (!force_particle_terms_.empty()) {
     const double w_F = domain_->fluid_rotation();
     for (std::size_t i = 0; i < n; ++i) {
       ParticleSample p{s.vx[i], s.vy[i], s.omega[i], 0, 0, w_F};
       domain_->fluid_velocity(s.x[i], s.y[i], p.ux, p.uy);
-      for (const auto& t : particle_terms_) t->add(p, f.fx[i], f.fy[i], f.torque[i]);
+      for (const ParticleTerm* t : force_particle_terms_) t->add(p, f.fx[i], f.fy[i], f.torque[i]);
     }
   }
 
@@ -171,7 +195,7 @@ void Scene::compute(const State& s, const double* hist, Forces& f, double* hist_
   }
 
   if (!has_pair_terms()) return;
-  neighbors_.ensure(s);
+  ensure_neighbors(s);
   const std::size_t rows = neighbors_.rows();
 #ifdef _OPENMP
   const int threads = n >= 512 ? omp_get_max_threads() : 1;
@@ -215,6 +239,7 @@ void Scene::pair_row(const State& s, std::size_t i, const double* hist, double* 
   const double R2 = 2 * medium_.R_p;
   const double r_max = R2 + profile_->range(), r2_max = r_max * r_max;
   static const double zeros[kMaxHistory] = {};
+  const std::uint32_t* base = neighbors_.begin(0);
   for (const std::uint32_t* p = neighbors_.begin(i); p != neighbors_.end(i); ++p) {
     const std::size_t j = *p;
     double dx, dy;
@@ -226,7 +251,7 @@ void Scene::pair_row(const State& s, std::size_t i, const double* hist, double* 
     const double nx = dx / r, ny = dy / r;
     double Fn, Ft = 0, Mi = 0, Mj = 0;
     if (h >= h_x) {
-      Fn = profile_->noncontact_force(h);
+      Fn = profile_->pair_force(h);
     } else {
       const ContactGeom g = cm->geometry(h);
       const ContactConstants& cc = cm->constants();
@@ -235,10 +260,11 @@ void Scene::pair_row(const State& s, std::size_t i, const double* hist, double* 
       const double* hp = zeros;
       double* rp = nullptr;
       if (history_size_ > 0) {
-        auto it = contact_index_.find(pair_key(i, j));
-        if (it != contact_index_.end()) {
-          hp = hist + it->second;
-          if (hist_rate) rp = hist_rate + it->second;
+        const std::int32_t slot = pair_slot_[static_cast<std::size_t>(p - base)];
+        if (slot >= 0) {
+          const std::size_t off = static_cast<std::size_t>(slot) * history_size_;
+          hp = hist + off;
+          if (hist_rate) rp = hist_rate + off;
         }
       }
       PairForce pf;
@@ -266,44 +292,59 @@ void Scene::pair_row(const State& s, std::size_t i, const double* hist, double* 
 bool Scene::end_step() {
   const ContactModel* cm = profile_->contact();
   if (!cm) return false;
+  ensure_neighbors(state);
   const double h_x = profile_->h_x();
-  // The next contact list, its history and index are built in scratch storage
-  // kept between steps (no allocation once it has grown), then swapped in.
+  const double R2 = 2 * medium_.R_p;
+  const double r2_max = (R2 + h_x) * (R2 + h_x);
+  const auto H = static_cast<std::size_t>(history_size_);
+  // The next contact list and its history are built in scratch storage kept
+  // between steps (no allocation once it has grown), then swapped in; each
+  // list entry's slot is updated in place (it is read before it is written).
   std::vector<Contact>& now = next_contacts_;
   std::vector<double>& hist = next_history_;
-  auto& index = next_index_;
   now.clear();
   hist.clear();
-  index.clear();
   bool changed = false;
   const ContactConstants& cc = cm->constants();
-  for_each_pair(state, h_x, [&](std::size_t i, std::size_t j, double dx, double dy, double r) {
-    const double h = r - 2 * medium_.R_p;
-    if (h >= h_x) return;
-    Contact c{static_cast<std::uint32_t>(i), static_cast<std::uint32_t>(j), hist.size()};
-    auto it = contact_index_.find(pair_key(i, j));
-    for (int k = 0; k < history_size_; ++k)
-      hist.push_back(it != contact_index_.end() ? history[it->second + k] : 0.0);
-    if (it == contact_index_.end()) changed = true;
-    if (history_size_ > 0) {
-      const ContactGeom g = cm->geometry(h);
-      const PairKinematics k = kinematics(state, i, j, dx / r, dy / r, 0.5 * r, cc.R_star);
-      for (std::size_t t = 0; t < contact_terms_.size(); ++t) {
-        double* hp = hist.data() + c.offset + history_offsets_[t];
-        const int m = contact_terms_[t]->history_size();
-        std::array<double, kMaxHistory> before;
-        std::copy(hp, hp + m, before.begin());
-        contact_terms_[t]->project_history(g, cc, k, hp);
-        if (!std::equal(hp, hp + m, before.begin())) changed = true;
+  const std::uint32_t* base = neighbors_.begin(0);
+  for (std::size_t i = 0; i < neighbors_.rows(); ++i)
+    for (const std::uint32_t* p = neighbors_.begin(i); p != neighbors_.end(i); ++p) {
+      std::int32_t& slot = pair_slot_[static_cast<std::size_t>(p - base)];
+      const std::size_t j = *p;
+      double dx, dy;
+      separation(state, i, j, dx, dy);
+      const double r2 = dx * dx + dy * dy;
+      const double r = std::sqrt(r2);
+      if (!(r2 < r2_max) || r - R2 >= h_x) {
+        slot = -1;
+        continue;
       }
+      Contact c{static_cast<std::uint32_t>(i), static_cast<std::uint32_t>(j), hist.size()};
+      if (slot >= 0)
+        hist.insert(hist.end(), history.begin() + static_cast<std::ptrdiff_t>(slot * H),
+                    history.begin() + static_cast<std::ptrdiff_t>((slot + 1) * H));
+      else {
+        hist.resize(hist.size() + H, 0.0);
+        changed = true;
+      }
+      if (H > 0) {
+        const ContactGeom g = cm->geometry(r - R2);
+        const PairKinematics k = kinematics(state, i, j, dx / r, dy / r, 0.5 * r, cc.R_star);
+        for (std::size_t t = 0; t < contact_terms_.size(); ++t) {
+          double* hp = hist.data() + c.offset + history_offsets_[t];
+          const int m = contact_terms_[t]->history_size();
+          std::array<double, kMaxHistory> before;
+          std::copy(hp, hp + m, before.begin());
+          contact_terms_[t]->project_history(g, cc, k, hp);
+          if (!std::equal(hp, hp + m, before.begin())) changed = true;
+        }
+      }
+      slot = static_cast<std::int32_t>(now.size());
+      now.push_back(c);
     }
-    index.emplace(pair_key(i, j), c.offset);
-    now.push_back(c);
-  });
   if (now.size() != contacts_.size()) changed = true;
   std::swap(contacts_, next_contacts_);
   std::swap(history, next_history_);
-  std::swap(contact_index_, next_index_);
   return changed;
 }
 
@@ -318,10 +359,13 @@ void Scene::restore_contacts(std::vector<Contact> contacts, std::vector<double> 
           fmt::format("restoring contacts: pair ({}, {}) at offset {} does not fit {} "
                       "particles",
                       c.i, c.j, c.offset, state.size()));
+  for (std::size_t k = 0; k < contacts.size(); ++k)
+    if (contacts[k].offset != k * h)
+      throw Error(fmt::format("restoring contacts: contact {} at offset {}, expected {}", k,
+                              contacts[k].offset, k * h));
   contacts_ = std::move(contacts);
   history = std::move(hist);
-  contact_index_.clear();
-  for (const Contact& c : contacts_) contact_index_.emplace(pair_key(c.i, c.j), c.offset);
+  slots_build_ = ~std::uint64_t{0};  // remap on the next evaluation
 }
 
 void Scene::pack(double* y) const {

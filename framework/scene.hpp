@@ -1,8 +1,8 @@
 #pragma once
+#include <cmath>
 #include <cstdint>
 #include <memory>
 #include <string>
-#include <unordered_map>
 #include <vector>
 
 #include "framework/domain.hpp"
@@ -51,6 +51,19 @@ class Scene {
     return particle_terms_;
   }
   const std::vector<std::unique_ptr<WallTerm>>& wall_terms() const { return wall_terms_; }
+
+  // The linear drag of the particle terms (stokes_drag, fluid_torque): summed
+  // coefficients c_v (N s m^-1) and c_w (N m s) of F = c_v (u - v) and
+  // M = c_w (w_F - w), for schemes that integrate it exactly.
+  struct LinearDrag {
+    double c_v = 0, c_w = 0;
+  };
+  LinearDrag linear_drag() const;
+  // When on, compute leaves out every particle term that reports a drag
+  // coefficient (the integrator treats that drag itself); terms reporting none
+  // stay in the forces.
+  void set_exact_drag(bool on);
+  bool exact_drag() const { return exact_drag_; }
   bool has_pair_terms() const { return profile_->has_noncontact() || profile_->contact(); }
 
   State state;
@@ -83,7 +96,11 @@ class Scene {
   const NeighborList& neighbors() const { return neighbors_; }
 
   // Separation vector from i to j under the domain's periodicity.
-  void separation(const State& s, std::size_t i, std::size_t j, double& dx, double& dy) const;
+  void separation(const State& s, std::size_t i, std::size_t j, double& dx, double& dy) const {
+    dx = s.x[j] - s.x[i];
+    dy = s.y[j] - s.y[i];
+    if (periodic_x_) dx -= Lx_ * std::nearbyint(dx * inv_Lx_);
+  }
   // Total potential energy (pair + wall) of state s, J.
   double potential_energy(const State& s) const;
   double kinetic_energy(const State& s) const;
@@ -91,6 +108,8 @@ class Scene {
  private:
   void pair_row(const State& s, std::size_t i, const double* hist, double* hist_rate,
                 Forces& f) const;
+  // The neighbour list for state s, with pair_slot_ matching it.
+  void ensure_neighbors(const State& s) const;
   template <class Visit>
   void for_each_pair(const State& s, double range, Visit&& visit) const;
 
@@ -101,14 +120,21 @@ class Scene {
   std::vector<int> history_offsets_;  // per contact term
   std::vector<std::unique_ptr<WallTerm>> wall_terms_;
   std::vector<std::unique_ptr<ParticleTerm>> particle_terms_;
+  std::vector<const ParticleTerm*> force_particle_terms_;  // the ones compute evaluates
+  bool exact_drag_ = false;
   std::vector<Wall> walls_;
   int history_size_ = 0;
   std::vector<Contact> contacts_;
-  std::unordered_map<std::uint64_t, std::size_t> contact_index_;  // (i << 32 | j) -> offset
+  // Per neighbour-list entry: the number of its contact in contacts_, or -1.
+  // Remapped from contacts_ whenever the list is rebuilt (slots_build_ is the
+  // list build it matches), so the pair loop finds a history without a lookup.
+  mutable std::vector<std::int32_t> pair_slot_;
+  mutable std::uint64_t slots_build_ = ~std::uint64_t{0};
   // Scratch for end_step, kept to avoid allocating every step.
   std::vector<Contact> next_contacts_;
   std::vector<double> next_history_;
-  std::unordered_map<std::uint64_t, std::size_t> next_index_;
+  bool periodic_x_ = false;
+  double Lx_ = 0, inv_Lx_ = 0;
   double mass_ = 0, inertia_ = 0;
   mutable std::uint64_t rhs_evaluations_ = 0;
   static constexpr int kMaxHistory = 16;

@@ -1,9 +1,19 @@
 // verlet: velocity Verlet at a fixed step. Velocity-dependent forces (drag,
 // dissipation) are evaluated with the half-step velocity; spring histories
 // advance with the rate of the previous force evaluation.
+//
+// drag: explicit (default) treats the linear fluid drag like any other force,
+// so the step must stay below 2 tau (tau = m/c_v, I/c_w: the rotational one,
+// 1.75e-10 s for R_p = 50 nm in water, is the limit). drag: exact splits it off
+// and integrates it exactly (the symmetric splitting kick-drift-relax-drift-
+// kick, second order): the velocity relaxes towards the flow at the particle,
+// v <- u + (v - u) exp(-dt c_v/m), the rotation towards the fluid's,
+// w <- w_F + (w - w_F) exp(-dt c_w/I); the step is then limited only by the
+// stiffness of the forces.
 #include <algorithm>
 #include <cmath>
 
+#include "framework/domain.hpp"
 #include "framework/error.hpp"
 #include "framework/integrator.hpp"
 #include "framework/registry.hpp"
@@ -19,11 +29,15 @@ class Verlet final : public Integrator {
       : dt_(p["dt"]),
         m_(m.mass()),
         I_(m.inertia()),
-        guard_("verlet", dt_, p.get("max_dt_omega", 1.0), 2.0) {}
+        exact_drag_(p.has_str("drag") && p.str("drag") == "exact"),
+        guard_("verlet", dt_, p.get("max_dt_omega", 1.0), 2.0, !exact_drag_) {}
 
   void advance_to(Scene& scene, double t_target) override {
     State& s = scene.state;
     if (t_target <= s.t) return;
+    // Before any evaluation: the forces this scheme kicks with leave out the
+    // drag it integrates itself (a restored run's saved forces were made so).
+    if (scene.exact_drag() != exact_drag_) scene.set_exact_drag(exact_drag_);
     guard_.start(scene);
     if (!primed_ || rate_.size() != scene.history.size()) prime(scene);
     // Steps of exactly dt_ from the current time; the last one ends on t_target
@@ -39,8 +53,16 @@ class Verlet final : public Integrator {
       s.vx += h * f_.fx / m_;
       s.vy += h * f_.fy / m_;
       s.omega += h * f_.torque / I_;
-      s.x += dt * s.vx;
-      s.y += dt * s.vy;
+      if (exact_drag_) {
+        s.x += h * s.vx;
+        s.y += h * s.vy;
+        relax(scene, dt);
+        s.x += h * s.vx;
+        s.y += h * s.vy;
+      } else {
+        s.x += dt * s.vx;
+        s.y += dt * s.vy;
+      }
       for (std::size_t k = 0; k < rate_.size(); ++k) scene.history[k] += dt * rate_[k];
       s.t = t_new;
       scene.end_step();
@@ -86,12 +108,28 @@ class Verlet final : public Integrator {
   }
 
  private:
+  // The drag alone over dt, exactly, at the particles' current positions.
+  void relax(Scene& scene, double dt) const {
+    const Scene::LinearDrag d = scene.linear_drag();
+    const double ev = std::exp(-dt * d.c_v / m_), ew = std::exp(-dt * d.c_w / I_);
+    const Domain& dom = scene.domain();
+    const double w_F = dom.fluid_rotation();
+    State& s = scene.state;
+    for (std::size_t i = 0; i < s.size(); ++i) {
+      double ux = 0, uy = 0;
+      dom.fluid_velocity(s.x[i], s.y[i], ux, uy);
+      s.vx[i] = ux + (s.vx[i] - ux) * ev;
+      s.vy[i] = uy + (s.vy[i] - uy) * ev;
+      s.omega[i] = w_F + (s.omega[i] - w_F) * ew;
+    }
+  }
   void prime(Scene& scene) {
     rate_.assign(scene.history.size(), 0.0);
     scene.compute(scene.state, scene.history.data(), f_, rate_.data());
     primed_ = true;
   }
   double dt_, m_, I_;
+  bool exact_drag_;
   Forces f_;
   std::vector<double> rate_;
   bool primed_ = false;
@@ -99,13 +137,21 @@ class Verlet final : public Integrator {
   std::uint64_t steps_ = 0;
 };
 
+Schema verlet_schema() {
+  Schema s;
+  s.params = {positive("dt", "s", 1e-10, "time step"),
+              ranged("max_dt_omega", "-", 1.0, 0.0, 2.0,
+                     "refuse dt omega above this (omega: the fastest oscillation met; 2 is the "
+                     "stability bound, and the energy error grows like (dt omega)^2)")};
+  s.strings = {{"drag", {"explicit", "exact"}}};
+  return s;
+}
+
 const Registrar<Integrator> registrar{
     {"verlet",
-     "velocity Verlet, fixed step",
-     {{positive("dt", "s", 1e-10, "time step"),
-       ranged("max_dt_omega", "-", 1.0, 0.0, 2.0,
-              "refuse dt omega above this (omega: the fastest oscillation met; 2 is the "
-              "stability bound, and the energy error grows like (dt omega)^2)")}}},
+     "velocity Verlet, fixed step; drag: explicit (default) or exact (the linear fluid drag "
+     "integrated exactly, which lifts the 2 tau_rot limit on dt)",
+     verlet_schema()},
     [](const Params& p, const Medium& m) { return std::make_unique<Verlet>(p, m); }};
 
 }  // namespace

@@ -110,11 +110,6 @@ inline Rates fastest_rates(const Scene& scene) {
     if (p.range() > mid) k = std::max(k, max_slope(F, mid, p.range(), 2000));
     r.oscillation.consider(std::sqrt(2 * k / m), fmt::format("pair stiffness {:.3g} N/m", k));
   }
-  for (const auto& w : scene.wall_terms()) {
-    auto F = [&](double H) { return w->force(H); };
-    const double k = max_slope(F, 0.0, w->range(), 20000);
-    r.oscillation.consider(std::sqrt(k / m), fmt::format("wall stiffness {:.3g} N/m", k));
-  }
   double cv = 0, cw = 0;
   for (const auto& t : scene.particle_terms()) {
     cv += t->translational_coefficient();
@@ -125,6 +120,24 @@ inline Rates fastest_rates(const Scene& scene) {
   return r;
 }
 
+// The stiffness of the wall terms at the smallest particle-wall gap of the
+// current state, and that gap (wall terms stiffen towards the wall, so the
+// particle closest to a wall meets the stiffest one). 0 without walls.
+inline double wall_stiffness_now(const Scene& scene, double& H_min) {
+  H_min = std::numeric_limits<double>::infinity();
+  if (scene.wall_terms().empty() || scene.domain().walls().empty()) return 0;
+  const State& s = scene.state;
+  for (const Wall& w : scene.domain().walls()) {
+    const double extreme = w.side > 0 ? s.y.minCoeff() : s.y.maxCoeff();
+    H_min = std::min(H_min, w.side * (extreme - w.y) - scene.medium().R_p);
+  }
+  const double dH = 1e-4 * 1e-9;
+  double k = 0;
+  for (const auto& t : scene.wall_terms())
+    if (H_min < t->range()) k += std::fabs(t->force(H_min + dH) - t->force(H_min - dH)) / (2 * dH);
+  return k;
+}
+
 // The step guard of a fixed-step explicit scheme. With omega the fastest
 // oscillation rate and lambda the fastest drag rate, the scheme is stable for
 // dt omega and dt lambda below its stability bound (2 for velocity Verlet,
@@ -132,14 +145,24 @@ inline Rates fastest_rates(const Scene& scene) {
 // mode is off by a fraction of order (dt omega)^2. The guard refuses
 // dt omega > max_dt_omega (a parameter, at most the stability bound) and
 // dt lambda > the stability bound, checked once per scene against the profile
-// (from scan_start out) and the walls, and after every step against the most
-// compressed pair in contact when it lies deeper than the scan: the JKR branch
-// stiffens monotonically with compression, so that pair is the stiffest, and
-// a hard collision may reach further than any static scan assumes.
+// (from scan_start out), and after every step against the most compressed
+// pair in contact when it lies deeper than the scan (the JKR branch stiffens
+// monotonically with compression, so that pair is the stiffest, and a hard
+// collision may reach further than any static scan assumes) and against the
+// wall terms at the particle closest to a wall (a static scan of the wall
+// would ask for the stiffness at zero gap, which no particle pushed by
+// colloidal forces comes near).
 class StepGuard {
  public:
-  StepGuard(std::string who, double dt, double max_dt_omega, double stability)
-      : who_(std::move(who)), dt_(dt), max_(max_dt_omega), stability_(stability) {
+  // check_drag false: the scheme integrates the linear drag exactly, so its
+  // rate sets no limit.
+  StepGuard(std::string who, double dt, double max_dt_omega, double stability,
+            bool check_drag = true)
+      : who_(std::move(who)),
+        dt_(dt),
+        max_(max_dt_omega),
+        stability_(stability),
+        check_drag_(check_drag) {
     if (!(max_ <= stability_))
       throw Error(fmt::format("{}: max_dt_omega = {:g} exceeds the stability bound {:g}", who_,
                               max_, stability_));
@@ -148,13 +171,14 @@ class StepGuard {
   void start(const Scene& scene) {
     if (scene_ == &scene) return;
     const Rates r = fastest_rates(scene);
-    if (dt_ * r.relaxation.value > stability_)
+    if (check_drag_ && dt_ * r.relaxation.value > stability_)
       throw Error(fmt::format(
           "{}: dt = {:.3g} s is beyond the stability limit {:.3g} s of the {} (rate {:.3g} 1/s); "
           "use dt below {:.3g} s",
           who_, dt_, stability_ / r.relaxation.value, r.relaxation.what, r.relaxation.value,
           0.5 * stability_ / r.relaxation.value));
     refuse(r.oscillation.value, r.oscillation.what, scene.state.t);
+    check_walls(scene);
     const ContactModel* cm = scene.profile().contact();
     dh_ = cm ? 1e-4 * cm->constants().delta_c : 0;
     h_scanned_ = scene.has_pair_terms() ? scan_start(scene.profile()) : 0;
@@ -163,6 +187,7 @@ class StepGuard {
   // After every step: the most compressed pair in contact, when it lies
   // deeper than the static scan reached.
   void check(const Scene& scene) {
+    check_walls(scene);
     if (scene.contacts().empty()) return;
     const double R2 = 2 * scene.medium().R_p;
     double r2_min = std::numeric_limits<double>::infinity();
@@ -173,6 +198,18 @@ class StepGuard {
     }
     const double h = std::sqrt(r2_min) - R2;
     if (!(h < h_scanned_)) return;
+    check_contacts_at(scene, h);
+  }
+
+ private:
+  void check_walls(const Scene& scene) const {
+    double H = 0;
+    const double k = wall_stiffness_now(scene, H);
+    if (k == 0) return;
+    const double w = std::sqrt(k / scene.medium().mass());
+    refuse(w, fmt::format("wall stiffness {:.3g} N/m at gap {:.3g} m", k, H), scene.state.t);
+  }
+  void check_contacts_at(const Scene& scene, double h) const {
     const double k = profile_stiffness(scene.profile(), h, dh_);
     const double w = std::sqrt(2 * k / scene.medium().mass());
     if (dt_ * w > max_) refuse(w, fmt::format("contact stiffness {:.3g} N/m", k), scene.state.t);
@@ -189,6 +226,7 @@ class StepGuard {
   }
   std::string who_;
   double dt_, max_, stability_, dh_ = 0, h_scanned_ = 0;
+  bool check_drag_;
   const Scene* scene_ = nullptr;
 };
 

@@ -435,7 +435,8 @@ TEST_CASE("validation: docs/scenarios.md lists every key of the fixed sections")
       {"material", Medium::material_schema()},
       {"fluid", Medium::fluid_schema()},
       {"run", run_schema()},
-      {"analysis", analysis_schema()}};
+      {"analysis", analysis_schema()},
+      {"numerics", numerics_schema()}};
   for (const auto& [section, schema] : sections) {
     CHECK(contains(doc, fmt::format("### `{}`", section)));
     for (const auto& p : schema.params) {
