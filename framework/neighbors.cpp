@@ -5,7 +5,8 @@
 
 namespace coagulum {
 
-void NeighborList::configure(double r_cut, double skin, bool periodic_x, double Lx) {
+void NeighborList::configure(double r_cut, double skin, bool periodic_x, double Lx, double G) {
+  G_ = G;
   r_cut_ = r_cut;
   skin_ = skin;
   periodic_ = periodic_x;
@@ -15,13 +16,25 @@ void NeighborList::configure(double r_cut, double skin, bool periodic_x, double 
 
 bool NeighborList::stale(const State& s) const {
   if (start_.empty() || static_cast<Eigen::Index>(s.size()) != x0_.size()) return true;
-  const double lim = 0.25 * skin_ * skin_;
-  return ((s.x - x0_).square() + (s.y - y0_).square()).maxCoeff() > lim;
+  const double dt = s.t - t0_;
+  if (dt < 0) return true;  // a state from before the build
+  // A pair outside the list at the build (centre distance > r_cut + skin) is
+  // inside r_cut now only if its relative displacement exceeds the skin: at
+  // most both non-affine displacements plus the shear of their height
+  // difference, which is below r_cut + skin for any pair that close now.
+  const double shear = G_ * dt;
+  double m2 = 0;
+  for (Eigen::Index i = 0; i < x0_.size(); ++i) {
+    const double dx = s.x[i] - x0_[i] - shear * y0_[i], dy = s.y[i] - y0_[i];
+    m2 = std::max(m2, dx * dx + dy * dy);
+  }
+  return 2 * std::sqrt(m2) + std::fabs(shear) * (r_cut_ + skin_) > skin_;
 }
 
 void NeighborList::build(const State& s) {
   ++builds_;
   const std::size_t n = s.size();
+  t0_ = s.t;
   x0_ = s.x;
   y0_ = s.y;
   start_.assign(n + 1, 0);

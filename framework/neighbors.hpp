@@ -1,7 +1,9 @@
 #pragma once
 // Neighbour search: a Verlet list with a skin, built from a cell grid, minimum
-// image along a periodic x. Rebuilt when some particle has moved more than half
-// the skin since the last build.
+// image along a periodic x. Rebuilt when a pair might have closed the skin
+// since the last build: in a linear shear flow u_x = G y the displacements are
+// measured from the affine motion G y0 t (which moves neighbours apart only by
+// G |y_i - y_j| t), so particles carried by the flow need no rebuild.
 #include <cstdint>
 #include <vector>
 
@@ -12,7 +14,8 @@ namespace coagulum {
 class NeighborList {
  public:
   // r_cut: the largest centre distance at which a pair interacts.
-  void configure(double r_cut, double skin, bool periodic_x, double Lx);
+  // G: the shear rate of the flow the particles are carried by (0: quiescent).
+  void configure(double r_cut, double skin, bool periodic_x, double Lx, double G = 0);
   bool stale(const State& s) const;
   void build(const State& s);
   void ensure(const State& s) {
@@ -27,7 +30,7 @@ class NeighborList {
   std::uint64_t builds() const { return builds_; }
 
  private:
-  double r_cut_ = 0, skin_ = 0, Lx_ = 0;
+  double r_cut_ = 0, skin_ = 0, Lx_ = 0, G_ = 0, t0_ = 0;
   bool periodic_ = false;
   Eigen::ArrayXd x0_, y0_;
   std::vector<std::size_t> start_;

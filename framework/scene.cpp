@@ -43,7 +43,8 @@ Scene::Scene(Medium medium, std::unique_ptr<Domain> domain, std::unique_ptr<Norm
   // Skin 0.2 R_p: at G = 6.4e4 s^-1 and dt = 1e-10 s the fastest particle needs
   // over a hundred steps to cross half of it.
   const double r_cut = 2 * medium_.R_p + std::max(profile_->range(), profile_->h_x());
-  neighbors_.configure(r_cut, 0.2 * medium_.R_p, domain_->periodic_x(), domain_->Lx());
+  neighbors_.configure(r_cut, 0.2 * medium_.R_p, domain_->periodic_x(), domain_->Lx(),
+                       domain_->shear_rate());
 }
 
 std::unique_ptr<Scene> Scene::build(const Scenario& sc, bool place) {
@@ -99,9 +100,40 @@ std::unique_ptr<Scene> Scene::build(const Scenario& sc, bool place) {
     } catch (const Error& e) {
       throw Error(fmt::format("{}: domain: {}", sc.source, e.what()));
     }
+    scene->sort_spatially();
     scene->end_step();
   }
   return scene;
+}
+
+void Scene::sort_spatially() {
+  State& s = state;
+  const std::size_t n = s.size();
+  if (n < 2) return;
+  // Bands in y as high as a neighbour-list cell, by x within a band: the
+  // neighbours of a particle then lie within a few bands of it in memory, and
+  // stay there under a shear along x.
+  const double band = 2 * medium_.R_p + std::max(profile_->range(), profile_->h_x());
+  const double y_lo = s.y.minCoeff();
+  std::vector<std::uint32_t> order(n);
+  for (std::size_t i = 0; i < n; ++i) order[i] = static_cast<std::uint32_t>(i);
+  auto key = [&](std::uint32_t i) { return std::floor((s.y[i] - y_lo) / band); };
+  std::sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) {
+    const double ka = key(a), kb = key(b);
+    return ka != kb ? ka < kb : s.x[a] < s.x[b];
+  });
+  State sorted;
+  sorted.resize(n);
+  sorted.t = s.t;
+  for (std::size_t k = 0; k < n; ++k) {
+    const std::uint32_t i = order[k];
+    sorted.x[k] = s.x[i];
+    sorted.y[k] = s.y[i];
+    sorted.vx[k] = s.vx[i];
+    sorted.vy[k] = s.vy[i];
+    sorted.omega[k] = s.omega[i];
+  }
+  s = std::move(sorted);
 }
 
 Scene::LinearDrag Scene::linear_drag() const {

@@ -36,7 +36,8 @@ struct Contact {
 // A scene: the state plus exactly the plug-ins its scenario composes.
 class Scene {
  public:
-  // Builds the composition; places the particles when `place` is set.
+  // Builds the composition; places the particles when `place` is set (then
+  // sorts them spatially, sort_spatially).
   static std::unique_ptr<Scene> build(const Scenario& sc, bool place = true);
 
   Scene(Medium medium, std::unique_ptr<Domain> domain, std::unique_ptr<NormalProfile> profile,
@@ -75,6 +76,10 @@ class Scene {
   // The right-hand side: forces and torques at state s with history hist, and
   // the history rates (when hist_rate is not null). Counts one evaluation.
   void compute(const State& s, const double* hist, Forces& f, double* hist_rate) const;
+
+  // Renumbers the particles so that neighbours in space are near in memory
+  // (bands in y, by x within a band). Only before contacts exist.
+  void sort_spatially();
 
   // Between accepted steps only: create history for pairs that entered contact,
   // drop it for those that left, project springs onto their limits. Returns true

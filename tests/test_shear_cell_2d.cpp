@@ -8,11 +8,13 @@
 #include <doctest/doctest.h>
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdint>
 #include <limits>
 #include <memory>
+#include <random>
 #include <regex>
 #include <string>
 #include <tuple>
@@ -221,13 +223,26 @@ TEST_CASE("shear_cell_2d: the same seed gives the same placement and another see
   // Another seed: (almost) every particle somewhere else.
   const auto moved = ((a->state.x != other->state.x) && (a->state.y != other->state.y)).count();
   CHECK(moved > static_cast<Eigen::Index>(0.99 * static_cast<double>(a->state.size())));
-  // The scenario's seed is what decides: a scene built with seed 17 directly
-  // again matches the first.
-  State again;
+  // The scenario's seed is what decides: the domain placing with seed 17
+  // directly, sorted as Scene::build sorts, again matches the first.
   c.seed = 17;
-  test::scene_from(c.yaml(), false)->domain().initialize(again, 17);
-  CHECK((again.x == a->state.x).all());
-  CHECK((again.y == a->state.y).all());
+  auto again = test::scene_from(c.yaml(), false);
+  again->domain().initialize(again->state, 17);
+  CHECK_FALSE((again->state.x == a->state.x).all());  // placement order is not memory order
+  again->sort_spatially();
+  CHECK((again->state.x == a->state.x).all());
+  CHECK((again->state.y == a->state.y).all());
+  // Sorted: bands in y (as high as the interaction range), x increasing within a band.
+  const State& s = a->state;
+  const double band = 2 * a->medium().R_p + std::max(a->profile().range(), a->profile().h_x());
+  const double y_lo = s.y.minCoeff();
+  int out_of_order = 0;
+  for (std::size_t k = 1; k < s.size(); ++k) {
+    const double b0 = std::floor((s.y[k - 1] - y_lo) / band),
+                 b1 = std::floor((s.y[k] - y_lo) / band);
+    if (b1 < b0 || (b1 == b0 && s.x[k] < s.x[k - 1])) ++out_of_order;
+  }
+  CHECK(out_of_order == 0);
 }
 
 TEST_CASE("shear_cell_2d: an area fraction beyond reach fails quickly and says what was reached") {
@@ -316,4 +331,49 @@ TEST_CASE(
     d.fluid_velocity(0.1 * L, 0.25 * L, ux, uy);
     CHECK(std::fabs(ux - G * (0.25 * L - R)) <= 4 * eps * G * L);
   }
+}
+
+TEST_CASE("neighbour list: particles carried by the shear need no rebuild - and none is missed") {
+  // Particles moved with the flow u_x = G y plus a small random motion of
+  // their own: every pair inside the interaction range is in the list at
+  // every step (brute force over all pairs), and the list is rebuilt only when
+  // the motion of their own or the shear across a neighbour distance closes the skin.
+  Cell c;
+  c.L = 2e-6;
+  c.phi = 0.4;
+  c.G = 6.4e6;
+  std::string yaml = c.yaml();
+  yaml.replace(yaml.find("stokes_drag: {}"), 15, "vdw: {}\n  edl: {}\n  jkr_shifted: {}");
+  auto scene = test::scene_from(yaml, true);
+  State s = scene->state;
+  const double G = c.G, dt = 1e-10, R2 = 2 * scene->medium().R_p;
+  const double r_cut = R2 + std::max(scene->profile().range(), scene->profile().h_x());
+  std::mt19937_64 rng(3);
+  std::normal_distribution<double> jitter(0, 2e-12);
+  Forces f;
+  std::uint64_t missing = 0;
+  const int steps = 2000;
+  for (int k = 0; k < steps; ++k) {
+    s.t += dt;
+    for (std::size_t i = 0; i < s.size(); ++i) {
+      s.x[i] += G * s.y[i] * dt + jitter(rng);
+      s.y[i] += jitter(rng);
+    }
+    scene->compute(s, nullptr, f, nullptr);  // rebuilds the list when it is stale
+    const NeighborList& nl = scene->neighbors();
+    for (std::size_t i = 0; i < s.size(); ++i)
+      for (std::size_t j = i + 1; j < s.size(); ++j) {
+        double dx, dy;
+        scene->separation(s, i, j, dx, dy);
+        if (dx * dx + dy * dy < r_cut * r_cut && !std::binary_search(nl.begin(i), nl.end(i), j))
+          ++missing;
+      }
+  }
+  CHECK(missing == 0);
+  // The shear alone (G (r_cut + skin) dt = 9e-11 m per step against a skin of
+  // 1e-8 m) allows about 110 steps per build here; with the absolute
+  // displacement measured, the particles at the top (6.4 m/s at 1 um) would
+  // force one every 8.
+  CAPTURE(scene->neighbors().builds());
+  CHECK(scene->neighbors().builds() < steps / 50);
 }
