@@ -30,7 +30,13 @@ class Domain {
   }
   virtual double fluid_rotation() const { return 0; }
   virtual double shear_rate() const { return 0; }  // G, 0 when quiescent
-  virtual double area() const { return 0; }        // A_T, 0 when unbounded
+  // True when the flow is u = (G y + u0, 0) everywhere (G = shear_rate()):
+  // the framework then evaluates linear drag in one fused loop.
+  virtual bool linear_shear_flow(double& u0) const {
+    u0 = 0;
+    return false;
+  }
+  virtual double area() const { return 0; }  // A_T, 0 when unbounded
 };
 
 }  // namespace coagulum

@@ -1,5 +1,7 @@
 #pragma once
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <memory>
 #include <string>
 #include <vector>
@@ -41,11 +43,13 @@ class NormalProfile {
     // with table_per_block_ equal intervals.
     const double q = (h - g->h0) * g->inv_w + 1.0;
     if (!(q >= 1.0)) return noncontact_force(h);
-    int e;
-    const double m = std::frexp(q, &e);
-    const auto b = static_cast<std::size_t>(e - 1);
+    // q in [2^b, 2^(b+1)): b is q's binary exponent, q / 2^b - 1 its mantissa.
+    const auto bits = std::bit_cast<std::uint64_t>(q);
+    const auto b = static_cast<std::size_t>((bits >> 52) - 1023);
     if (b >= g->blocks) return 0.0;  // beyond the range
-    const double u = (2 * m - 1) * static_cast<double>(table_per_block_);
+    const double frac =
+        std::bit_cast<double>((bits & 0x000FFFFFFFFFFFFFull) | 0x3FF0000000000000ull) - 1.0;
+    const double u = frac * static_cast<double>(table_per_block_);
     auto k = static_cast<std::size_t>(u);
     if (k >= table_per_block_) k = table_per_block_ - 1;
     const double t = u - static_cast<double>(k);

@@ -29,6 +29,10 @@ Scene::Scene(Medium medium, std::unique_ptr<Domain> domain, std::unique_ptr<Norm
       mass_(medium.mass()),
       inertia_(medium.inertia()) {
   set_exact_drag(false);
+  cm_ = profile_->contact();
+  h_x_ = profile_->h_x();
+  R2_ = 2 * medium_.R_p;
+  r2_max_ = (R2_ + profile_->range()) * (R2_ + profile_->range());
   periodic_x_ = domain_->periodic_x();
   Lx_ = domain_->Lx();
   inv_Lx_ = periodic_x_ ? 1.0 / Lx_ : 0.0;
@@ -148,9 +152,22 @@ Scene::LinearDrag Scene::linear_drag() const {
 void Scene::set_exact_drag(bool on) {
   exact_drag_ = on;
   force_particle_terms_.clear();
-  for (const auto& t : particle_terms_)
-    if (!on || (t->translational_coefficient() == 0 && t->rotational_coefficient() == 0))
+  fused_cv_ = fused_cw_ = 0;
+  double u0 = 0;
+  const bool linear_flow = domain_->linear_shear_flow(u0);
+  flow_G_ = domain_->shear_rate();
+  flow_u0_ = u0;
+  for (const auto& t : particle_terms_) {
+    const double cv = t->translational_coefficient(), cw = t->rotational_coefficient();
+    const bool linear = cv != 0 || cw != 0;
+    if (on && linear) continue;  // the integrator's
+    if (linear && linear_flow) {
+      fused_cv_ += cv;
+      fused_cw_ += cw;
+    } else {
       force_particle_terms_.push_back(t.get());
+    }
+  }
 }
 
 void Scene::ensure_neighbors(const State& s) const {
@@ -202,123 +219,141 @@ PairKinematics kinematics(const State& s, std::size_t i, std::size_t j, double n
 }
 }  // namespace
 
-void Scene::compute(const State& s, const double* hist, Forces& f, double* hist_rate) const {
-  ++rhs_evaluations_;
-  const std::size_t n = s.size();
-  f.reset(n);
-  if (hist_rate) std::fill(hist_rate, hist_rate + history.size(), 0.0);
-
-  if (!force_particle_terms_.empty()) {
-    const double w_F = domain_->fluid_rotation();
-    for (std::size_t i = 0; i < n; ++i) {
+void Scene::particle_forces(const State& s, std::size_t begin, std::size_t end, Forces& f) const {
+  const double w_F = domain_->fluid_rotation();
+  if (fused_cv_ != 0 || fused_cw_ != 0)
+    for (std::size_t i = begin; i < end; ++i) {
+      f.fx[i] += fused_cv_ * (flow_G_ * s.y[i] + flow_u0_ - s.vx[i]);
+      f.fy[i] -= fused_cv_ * s.vy[i];
+      f.torque[i] += fused_cw_ * (w_F - s.omega[i]);
+    }
+  if (!force_particle_terms_.empty())
+    for (std::size_t i = begin; i < end; ++i) {
       ParticleSample p{s.vx[i], s.vy[i], s.omega[i], 0, 0, w_F};
       domain_->fluid_velocity(s.x[i], s.y[i], p.ux, p.uy);
       for (const ParticleTerm* t : force_particle_terms_) t->add(p, f.fx[i], f.fy[i], f.torque[i]);
     }
-  }
-
   for (const auto& term : wall_terms_) {
     const double range = term->range();
     for (const Wall& w : walls_)
-      for (std::size_t i = 0; i < n; ++i) {
+      for (std::size_t i = begin; i < end; ++i) {
         const double H = w.side * (s.y[i] - w.y) - medium_.R_p;
         if (H < range) f.fy[i] += w.side * term->force(H);
       }
   }
+}
 
-  if (!has_pair_terms()) return;
-  ensure_neighbors(s);
-  const std::size_t rows = neighbors_.rows();
+void Scene::compute(const State& s, const double* hist, Forces& f, double* hist_rate) const {
+  ++rhs_evaluations_;
+  const std::size_t n = s.size();
+  if (hist_rate) std::fill(hist_rate, hist_rate + history.size(), 0.0);
+  const bool pairs = has_pair_terms();
+  if (pairs) ensure_neighbors(s);
+  const std::size_t rows = pairs ? neighbors_.rows() : 0;
 #ifdef _OPENMP
   const int threads = n >= 512 ? omp_get_max_threads() : 1;
 #else
   const int threads = 1;
 #endif
   if (threads == 1) {
-    for (std::size_t i = 0; i < rows; ++i) pair_row(s, i, hist, hist_rate, f);
+    f.reset(n);
+    particle_forces(s, 0, n, f);
+    pair_rows(s, 0, rows, hist, hist_rate, f);
     return;
   }
-  // Each thread sums into its own buffer over a static share of the rows; the
-  // buffers are then added in thread order, so a run is reproducible at a given
-  // thread count and differs across thread counts only by round-off. The team
-  // may be smaller than asked for (OMP_THREAD_LIMIT, a nested region, dynamic
-  // adjustment): only the buffers of the threads that ran are added.
+  // Each thread sums the pairs of a contiguous share of the rows into its own
+  // buffer; then each thread adds, for its share of the particles, the
+  // particle and wall forces and the buffers in thread order. A run is so
+  // reproducible at a given thread count and differs across thread counts
+  // only by round-off. The team may be smaller than asked for
+  // (OMP_THREAD_LIMIT, a nested region, dynamic adjustment): only the buffers
+  // of the threads that ran are added.
   thread_forces_.resize(static_cast<std::size_t>(threads));
-  int team = 1;
+  f.fx.resize(static_cast<Eigen::Index>(n));
+  f.fy.resize(static_cast<Eigen::Index>(n));
+  f.torque.resize(static_cast<Eigen::Index>(n));
 #pragma omp parallel num_threads(threads)
   {
-    const int me = omp_get_thread_num();
-    if (me == 0) team = omp_get_num_threads();
-    Forces& mine = thread_forces_[static_cast<std::size_t>(me)];
+    const auto me = static_cast<std::size_t>(omp_get_thread_num());
+    const auto team = static_cast<std::size_t>(omp_get_num_threads());
+    auto share = [&](std::size_t total, std::size_t k) { return total * k / team; };
+    Forces& mine = thread_forces_[me];
     mine.reset(n);
-#pragma omp for schedule(static)
-    for (std::size_t i = 0; i < rows; ++i) pair_row(s, i, hist, hist_rate, mine);
-  }
-  for (int t = 0; t < team; ++t) {
-    const Forces& b = thread_forces_[static_cast<std::size_t>(t)];
-    f.fx += b.fx;
-    f.fy += b.fy;
-    f.torque += b.torque;
+    pair_rows(s, share(rows, me), share(rows, me + 1), hist, hist_rate, mine);
+#pragma omp barrier
+    const std::size_t lo = share(n, me), hi = share(n, me + 1);
+    for (std::size_t i = lo; i < hi; ++i) f.fx[i] = f.fy[i] = f.torque[i] = 0;
+    particle_forces(s, lo, hi, f);
+    for (std::size_t t = 0; t < team; ++t) {
+      const Forces& b = thread_forces_[t];
+      for (std::size_t i = lo; i < hi; ++i) {
+        f.fx[i] += b.fx[i];
+        f.fy[i] += b.fy[i];
+        f.torque[i] += b.torque[i];
+      }
+    }
   }
 }
 
-// The pairs of neighbour row i: the joined normal force, and in contact the
-// contact sub-models with their history.
-void Scene::pair_row(const State& s, std::size_t i, const double* hist, double* hist_rate,
-                     Forces& f) const {
-  const ContactModel* cm = profile_->contact();
-  const double h_x = profile_->h_x();
-  const double R2 = 2 * medium_.R_p;
-  const double r_max = R2 + profile_->range(), r2_max = r_max * r_max;
+// The pairs of neighbour rows [begin, end): the joined normal force, and in
+// contact the contact sub-models with their history.
+void Scene::pair_rows(const State& s, std::size_t begin, std::size_t end, const double* hist,
+                      double* hist_rate, Forces& f) const {
   static const double zeros[kMaxHistory] = {};
+  if (begin >= end) return;
   const std::uint32_t* base = neighbors_.begin(0);
-  for (const std::uint32_t* p = neighbors_.begin(i); p != neighbors_.end(i); ++p) {
-    const std::size_t j = *p;
-    double dx, dy;
-    separation(s, i, j, dx, dy);
-    const double r2 = dx * dx + dy * dy;
-    if (r2 >= r2_max) continue;
-    const double r = std::sqrt(r2);
-    const double h = r - R2;
-    const double nx = dx / r, ny = dy / r;
-    double Fn, Ft = 0, Mi = 0, Mj = 0;
-    if (h >= h_x) {
-      Fn = profile_->pair_force(h);
-    } else {
-      const ContactGeom g = cm->geometry(h);
-      const ContactConstants& cc = cm->constants();
-      const double lever = 0.5 * r;
-      const PairKinematics k = kinematics(s, i, j, nx, ny, lever, cc.R_star);
-      const double* hp = zeros;
-      double* rp = nullptr;
-      if (history_size_ > 0) {
-        const std::int32_t slot = pair_slot_[static_cast<std::size_t>(p - base)];
-        if (slot >= 0) {
-          const std::size_t off = static_cast<std::size_t>(slot) * history_size_;
-          hp = hist + off;
-          if (hist_rate) rp = hist_rate + off;
+  const ContactConstants* cc = cm_ ? &cm_->constants() : nullptr;
+  double* fx = f.fx.data();
+  double* fy = f.fy.data();
+  double* tq = f.torque.data();
+  for (std::size_t i = begin; i < end; ++i)
+    for (const std::uint32_t* p = neighbors_.begin(i); p != neighbors_.end(i); ++p) {
+      const std::size_t j = *p;
+      double dx, dy;
+      separation(s, i, j, dx, dy);
+      const double r2 = dx * dx + dy * dy;
+      if (r2 >= r2_max_) continue;
+      const double r = std::sqrt(r2);
+      const double h = r - R2_;
+      const double inv_r = 1.0 / r;
+      const double nx = dx * inv_r, ny = dy * inv_r;
+      double Fn, Ft = 0, Mi = 0, Mj = 0;
+      if (h >= h_x_) {
+        Fn = profile_->pair_force(h);
+      } else {
+        const ContactGeom g = cm_->geometry(h);
+        const double lever = 0.5 * r;
+        const PairKinematics k = kinematics(s, i, j, nx, ny, lever, cc->R_star);
+        const double* hp = zeros;
+        double* rp = nullptr;
+        if (history_size_ > 0) {
+          const std::int32_t slot = pair_slot_[static_cast<std::size_t>(p - base)];
+          if (slot >= 0) {
+            const std::size_t off = static_cast<std::size_t>(slot) * history_size_;
+            hp = hist + off;
+            if (hist_rate) rp = hist_rate + off;
+          }
         }
+        PairForce pf;
+        for (std::size_t t = 0; t < contact_terms_.size(); ++t) {
+          const int off = history_offsets_[t];
+          contact_terms_[t]->add(g, *cc, k, hp + off, pf);
+          if (rp) contact_terms_[t]->history_rate(g, *cc, k, hp + off, rp + off);
+        }
+        Fn = g.F_ne + pf.Fn;
+        Ft = pf.Ft;
+        Mi = lever * Ft + pf.M_i;
+        Mj = lever * Ft + pf.M_j;
       }
-      PairForce pf;
-      for (std::size_t t = 0; t < contact_terms_.size(); ++t) {
-        const int off = history_offsets_[t];
-        contact_terms_[t]->add(g, cc, k, hp + off, pf);
-        if (rp) contact_terms_[t]->history_rate(g, cc, k, hp + off, rp + off);
-      }
-      Fn = g.F_ne + pf.Fn;
-      Ft = pf.Ft;
-      Mi = lever * Ft + pf.M_i;
-      Mj = lever * Ft + pf.M_j;
+      const double tx = -ny, ty = nx;
+      const double ex = -Fn * nx + Ft * tx, ey = -Fn * ny + Ft * ty;  // on i
+      fx[i] += ex;
+      fy[i] += ey;
+      fx[j] -= ex;
+      fy[j] -= ey;
+      tq[i] += Mi;
+      tq[j] += Mj;
     }
-    const double tx = -ny, ty = nx;
-    const double fx = -Fn * nx + Ft * tx, fy = -Fn * ny + Ft * ty;  // on i
-    f.fx[i] += fx;
-    f.fy[i] += fy;
-    f.fx[j] -= fx;
-    f.fy[j] -= fy;
-    f.torque[i] += Mi;
-    f.torque[j] += Mj;
-  }
 }
 
 bool Scene::end_step() {
@@ -346,8 +381,12 @@ bool Scene::end_step() {
       double dx, dy;
       separation(state, i, j, dx, dy);
       const double r2 = dx * dx + dy * dy;
+      if (!(r2 < r2_max)) {
+        slot = -1;
+        continue;
+      }
       const double r = std::sqrt(r2);
-      if (!(r2 < r2_max) || r - R2 >= h_x) {
+      if (r - R2 >= h_x) {
         slot = -1;
         continue;
       }

@@ -104,15 +104,23 @@ class Scene {
   void separation(const State& s, std::size_t i, std::size_t j, double& dx, double& dy) const {
     dx = s.x[j] - s.x[i];
     dy = s.y[j] - s.y[i];
-    if (periodic_x_) dx -= Lx_ * std::nearbyint(dx * inv_Lx_);
+    if (periodic_x_) {
+      // The nearest image: dx / Lx rounded to an integer (by truncation of
+      // +-0.5, which needs no rounding-mode instruction).
+      const double q = dx * inv_Lx_;
+      dx -= Lx_ * static_cast<double>(static_cast<std::int64_t>(q + (q >= 0 ? 0.5 : -0.5)));
+    }
   }
   // Total potential energy (pair + wall) of state s, J.
   double potential_energy(const State& s) const;
   double kinetic_energy(const State& s) const;
 
  private:
-  void pair_row(const State& s, std::size_t i, const double* hist, double* hist_rate,
-                Forces& f) const;
+  // The pairs of neighbour rows [begin, end) into f.
+  void pair_rows(const State& s, std::size_t begin, std::size_t end, const double* hist,
+                 double* hist_rate, Forces& f) const;
+  // Particle (fluid) and wall forces on particles [begin, end), added to f.
+  void particle_forces(const State& s, std::size_t begin, std::size_t end, Forces& f) const;
   // The neighbour list for state s, with pair_slot_ matching it.
   void ensure_neighbors(const State& s) const;
   template <class Visit>
@@ -125,8 +133,14 @@ class Scene {
   std::vector<int> history_offsets_;  // per contact term
   std::vector<std::unique_ptr<WallTerm>> wall_terms_;
   std::vector<std::unique_ptr<ParticleTerm>> particle_terms_;
-  std::vector<const ParticleTerm*> force_particle_terms_;  // the ones compute evaluates
+  std::vector<const ParticleTerm*> force_particle_terms_;  // evaluated through add()
+  // The drag of the linear terms compute evaluates, fused into one loop in a
+  // linear shear flow u = (G y + u0, 0).
+  double fused_cv_ = 0, fused_cw_ = 0, flow_G_ = 0, flow_u0_ = 0;
   bool exact_drag_ = false;
+  // Pair-loop constants, fixed at set-up.
+  const ContactModel* cm_ = nullptr;
+  double h_x_ = 0, R2_ = 0, r2_max_ = 0;
   std::vector<Wall> walls_;
   int history_size_ = 0;
   std::vector<Contact> contacts_;

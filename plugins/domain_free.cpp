@@ -12,6 +12,10 @@ namespace {
 class FreeDomain final : public Domain {
  public:
   FreeDomain(const Params& p, const Medium& m) : h0_(p["h0"]), Pe_(p["Pe"]), m_(m) {}
+  bool linear_shear_flow(double& u0) const override {
+    u0 = 0;
+    return true;  // quiescent
+  }
   void initialize(State& s, std::uint64_t) const override {
     s.resize(2);
     s.t = 0;

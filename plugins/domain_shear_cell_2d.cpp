@@ -88,6 +88,10 @@ class ShearCell2d final : public Domain {
   }
   double fluid_rotation() const override { return -0.5 * G_; }
   double shear_rate() const override { return G_; }
+  bool linear_shear_flow(double& u0) const override {
+    u0 = -G_ * m_.R_p;
+    return true;
+  }
   double area() const override { return L_ * H_; }
 
  private:

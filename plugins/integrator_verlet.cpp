@@ -50,28 +50,20 @@ class Verlet final : public Integrator {
       const double t_new = last ? t_target : t0 + static_cast<double>(k) * dt_;
       const double dt = t_new - s.t;
       const double h = 0.5 * dt;
-      s.vx += h * f_.fx / m_;
-      s.vy += h * f_.fy / m_;
-      s.omega += h * f_.torque / I_;
+      kick(s, h);
       if (exact_drag_) {
-        s.x += h * s.vx;
-        s.y += h * s.vy;
+        drift(s, h);
         relax(scene, dt);
-        s.x += h * s.vx;
-        s.y += h * s.vy;
+        drift(s, h);
       } else {
-        s.x += dt * s.vx;
-        s.y += dt * s.vy;
+        drift(s, dt);
       }
       for (std::size_t k = 0; k < rate_.size(); ++k) scene.history[k] += dt * rate_[k];
       s.t = t_new;
       scene.end_step();
       rate_.resize(scene.history.size());
       scene.compute(s, scene.history.data(), f_, rate_.data());
-      s.vx += h * f_.fx / m_;
-      s.vy += h * f_.fy / m_;
-      s.omega += h * f_.torque / I_;
-      if (!std::isfinite(s.x.sum() + s.y.sum() + s.vx.sum() + s.vy.sum() + s.omega.sum()))
+      if (!std::isfinite(kick(s, h)))
         throw Error("verlet: the state became non-finite at t = " + std::to_string(s.t) +
                     " s; the step dt is beyond the stability limit of this scene");
       guard_.check(scene);
@@ -108,6 +100,37 @@ class Verlet final : public Integrator {
   }
 
  private:
+  // v += h F/m, w += h M/I; returns the sum of every entry of the state (not
+  // finite when any is not).
+  double kick(State& s, double h) const {
+    const std::size_t n = s.size();
+    const double a = h / m_, b = h / I_;
+    double* vx = s.vx.data();
+    double* vy = s.vy.data();
+    double* w = s.omega.data();
+    const double* fx = f_.fx.data();
+    const double* fy = f_.fy.data();
+    const double* tq = f_.torque.data();
+    double sum = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+      vx[i] += a * fx[i];
+      vy[i] += a * fy[i];
+      w[i] += b * tq[i];
+      sum += vx[i] + vy[i] + w[i] + s.x[i] + s.y[i];
+    }
+    return sum;
+  }
+  static void drift(State& s, double dt) {
+    const std::size_t n = s.size();
+    double* x = s.x.data();
+    double* y = s.y.data();
+    const double* vx = s.vx.data();
+    const double* vy = s.vy.data();
+    for (std::size_t i = 0; i < n; ++i) {
+      x[i] += dt * vx[i];
+      y[i] += dt * vy[i];
+    }
+  }
   // The drag alone over dt, exactly, at the particles' current positions.
   void relax(Scene& scene, double dt) const {
     const Scene::LinearDrag d = scene.linear_drag();
@@ -115,9 +138,12 @@ class Verlet final : public Integrator {
     const Domain& dom = scene.domain();
     const double w_F = dom.fluid_rotation();
     State& s = scene.state;
+    double u0 = 0;
+    const bool linear = dom.linear_shear_flow(u0);
+    const double G = dom.shear_rate();
     for (std::size_t i = 0; i < s.size(); ++i) {
-      double ux = 0, uy = 0;
-      dom.fluid_velocity(s.x[i], s.y[i], ux, uy);
+      double ux = G * s.y[i] + u0, uy = 0;
+      if (!linear) dom.fluid_velocity(s.x[i], s.y[i], ux, uy);
       s.vx[i] = ux + (s.vx[i] - ux) * ev;
       s.vy[i] = uy + (s.vy[i] - uy) * ev;
       s.omega[i] = w_F + (s.omega[i] - w_F) * ew;

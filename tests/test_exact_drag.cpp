@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 
 #include <cmath>
+#include <random>
 #include <string>
 
 #include "framework/constants.hpp"
@@ -164,4 +165,61 @@ TEST_CASE("the wall guard looks at the particle nearest a wall - not at zero gap
   };
   CHECK_NOTHROW(advance(3e-9));
   CHECK_THROWS_WITH_AS(advance(0.0), doctest::Contains("wall stiffness"), Error);
+}
+
+TEST_CASE("every particle term obeys the linear law of the coefficients it reports") {
+  // The fused drag loop and the exact-drag scheme use c_v and c_w in place of
+  // add(): F = c_v (u - v), M = c_w (w_F - w) must be what add() computes.
+  const Scenario sc = cell_scenario("{kind: verlet}", drag_only);
+  std::mt19937_64 rng(9);
+  std::uniform_real_distribution<double> u(-1, 1);
+  int checked = 0;
+  for (const PluginInfo* info : Registry::global().all()) {
+    if (info->kind != PluginKind::particle) continue;
+    auto t = Registry::global().make<ParticleTerm>(info->name, Params::defaults(info->schema),
+                                                   sc.medium);
+    const double cv = t->translational_coefficient(), cw = t->rotational_coefficient();
+    if (cv == 0 && cw == 0) continue;  // reports none: always evaluated through add()
+    ++checked;
+    for (int k = 0; k < 100; ++k) {
+      ParticleSample p{u(rng), u(rng), 1e6 * u(rng), u(rng), u(rng), 1e6 * u(rng)};
+      double fx = 0, fy = 0, m = 0;
+      t->add(p, fx, fy, m);
+      CAPTURE(info->name);
+      CHECK(fx == doctest::Approx(cv * (p.ux - p.vx)).epsilon(1e-14));
+      CHECK(fy == doctest::Approx(cv * (p.uy - p.vy)).epsilon(1e-14));
+      CHECK(m == doctest::Approx(cw * (p.fluid_rotation - p.omega)).epsilon(1e-14));
+    }
+  }
+  CHECK(checked >= 2);  // stokes_drag, fluid_torque
+}
+
+TEST_CASE("the fused drag loop gives the forces of the terms' own add()") {
+  // A shear cell reports its flow as linear, so compute fuses the drag; the
+  // same particles through add() must get the same forces.
+  const Scenario sc = cell_scenario("{kind: verlet}", drag_only);
+  auto scene = Scene::build(sc, true);
+  Forces f;
+  scene->compute(scene->state, nullptr, f, nullptr);
+  std::mt19937_64 rng(4);
+  std::uniform_real_distribution<double> u(-0.5, 0.5);
+  State& s = scene->state;
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    s.vx[i] += u(rng);
+    s.vy[i] += u(rng);
+    s.omega[i] += 1e6 * u(rng);
+  }
+  scene->compute(s, nullptr, f, nullptr);
+  const Domain& d = scene->domain();
+  double worst = 0;
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    ParticleSample p{s.vx[i], s.vy[i], s.omega[i], 0, 0, d.fluid_rotation()};
+    d.fluid_velocity(s.x[i], s.y[i], p.ux, p.uy);
+    double fx = 0, fy = 0, m = 0;
+    for (const auto& t : scene->particle_terms()) t->add(p, fx, fy, m);
+    worst = std::max({worst, std::fabs(f.fx[i] - fx) / std::fabs(fx),
+                      std::fabs(f.fy[i] - fy) / std::fabs(fy),
+                      std::fabs(f.torque[i] - m) / std::fabs(m)});
+  }
+  CHECK(worst < 1e-12);
 }

@@ -261,9 +261,10 @@ TEST_CASE("momentum balance: the momentum change equals the impulse of drag and 
     // The half-step velocities v' at which the integrator evaluated F_{n+1}.
     State at = s;
     for (std::size_t i = 0; i < n; ++i) {
-      at.vx[i] = before.vx[i] + h * F.fx[i] / m;
-      at.vy[i] = before.vy[i] + h * F.fy[i] / m;
-      at.omega[i] = before.omega[i] + h * F.torque[i] / I;
+      // (the integrator's arithmetic: (h/m) F, (h/I) M)
+      at.vx[i] = before.vx[i] + (h / m) * F.fx[i];
+      at.vy[i] = before.vy[i] + (h / m) * F.fy[i];
+      at.omega[i] = before.omega[i] + (h / I) * F.torque[i];
       // x_{n+1} = x_n + dt v': confirms the reconstruction (to a rounding of x).
       const double ex = std::fabs(s.x[i] - (before.x[i] + dt * at.vx[i])) / (eps * L);
       const double ey = std::fabs(s.y[i] - (before.y[i] + dt * at.vy[i])) / (eps * L);
@@ -275,7 +276,7 @@ TEST_CASE("momentum balance: the momentum change equals the impulse of drag and 
     // v_{n+1} = v' + (dt/2) F_{n+1} / m: the scene's forces at v' are the ones
     // the integrator used.
     for (std::size_t i = 0; i < n; ++i) {
-      const double vx = at.vx[i] + h * F_new.fx[i] / m, vy = at.vy[i] + h * F_new.fy[i] / m;
+      const double vx = at.vx[i] + (h / m) * F_new.fx[i], vy = at.vy[i] + (h / m) * F_new.fy[i];
       worst_v = std::max({worst_v, std::fabs(s.vx[i] - vx) / (eps * (std::fabs(vx) + 1e-300)),
                           std::fabs(s.vy[i] - vy) / (eps * (std::fabs(vy) + 1e-300))});
     }
