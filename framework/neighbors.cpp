@@ -5,8 +5,10 @@
 
 namespace coagulum {
 
-void NeighborList::configure(double r_cut, double skin, bool periodic_x, double Lx, double G) {
+void NeighborList::configure(double r_cut, double skin, bool periodic_x, double Lx, double G,
+                             double r_near) {
   G_ = G;
+  r_near_ = r_near;
   r_cut_ = r_cut;
   skin_ = skin;
   periodic_ = periodic_x;
@@ -39,6 +41,8 @@ void NeighborList::build(const State& s) {
   y0_ = s.y;
   start_.assign(n + 1, 0);
   list_.clear();
+  near_.clear();
+  near_row_.clear();
   if (n == 0) return;
   const double r_list = r_cut_ + skin_, r2 = r_list * r_list;
 
@@ -100,7 +104,16 @@ void NeighborList::build(const State& s) {
       }
     }
     std::sort(row.begin(), row.end());
-    list_.insert(list_.end(), row.begin(), row.end());
+    for (const std::uint32_t j : row) {
+      double ddx = s.x[j] - s.x[i];
+      if (periodic_) ddx -= Lx_ * std::nearbyint(ddx / Lx_);
+      const double ddy = s.y[j] - s.y[i];
+      if (ddx * ddx + ddy * ddy < r_near_ * r_near_) {
+        near_.push_back(static_cast<std::uint32_t>(list_.size()));
+        near_row_.push_back(static_cast<std::uint32_t>(i));
+      }
+      list_.push_back(j);
+    }
     start_[i + 1] = list_.size();
   }
 }

@@ -15,7 +15,10 @@ class NeighborList {
  public:
   // r_cut: the largest centre distance at which a pair interacts.
   // G: the shear rate of the flow the particles are carried by (0: quiescent).
-  void configure(double r_cut, double skin, bool periodic_x, double Lx, double G = 0);
+  // r_near: entries closer than this at the build are listed once more as
+  // near(); until the next build only they can come closer than r_near - skin.
+  void configure(double r_cut, double skin, bool periodic_x, double Lx, double G = 0,
+                 double r_near = 0);
   bool stale(const State& s) const;
   void build(const State& s);
   void ensure(const State& s) {
@@ -27,10 +30,14 @@ class NeighborList {
   const std::uint32_t* begin(std::size_t i) const { return list_.data() + start_[i]; }
   const std::uint32_t* end(std::size_t i) const { return list_.data() + start_[i + 1]; }
   std::size_t pairs() const { return list_.size(); }
+  // The near entries: positions in the list (ascending) and their rows.
+  const std::vector<std::uint32_t>& near() const { return near_; }
+  const std::vector<std::uint32_t>& near_rows() const { return near_row_; }
   std::uint64_t builds() const { return builds_; }
 
  private:
-  double r_cut_ = 0, skin_ = 0, Lx_ = 0, G_ = 0, t0_ = 0;
+  double r_cut_ = 0, skin_ = 0, Lx_ = 0, G_ = 0, t0_ = 0, r_near_ = 0;
+  std::vector<std::uint32_t> near_, near_row_;
   bool periodic_ = false;
   Eigen::ArrayXd x0_, y0_;
   std::vector<std::size_t> start_;

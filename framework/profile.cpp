@@ -67,7 +67,8 @@ double NormalProfile::force(double h) const {
   return noncontact_force(h);
 }
 
-void NormalProfile::tabulate(int per_block, double first_width) {
+void NormalProfile::tabulate(int per_block, double R2, double first_width) {
+  R2_ = R2;
   table_F_.clear();
   table_D_.clear();
   table_segments_.clear();
@@ -80,41 +81,46 @@ void NormalProfile::tabulate(int per_block, double first_width) {
     if (t->h_cut() > h_lo) ends.push_back(t->h_cut());
   std::sort(ends.begin(), ends.end());
   ends.erase(std::unique(ends.begin(), ends.end()), ends.end());
-  // dF/dh by a fourth-order central difference on a step far below the node
+  auto G = [&](double s) {
+    const double r = std::sqrt(s);
+    return noncontact_force(r - R2) / r;
+  };
+  // dG/ds by a fourth-order central difference on a step far below the node
   // spacing; near a cutoff (where F has a kink) one-sided, away from it (at
   // the cutoff itself: into the segment, `side`).
-  auto dF = [&](double h, double side) {
-    const double d = 1e-4 * std::max(std::fabs(h), 1e-11);
-    for (const auto& t : terms_)
-      if (std::fabs(h - t->h_cut()) < 4 * d) {
-        const double s = h > t->h_cut() ? 1.0 : h < t->h_cut() ? -1.0 : side;
-        return s *
-               (-3 * noncontact_force(h) + 4 * noncontact_force(h + s * d) -
-                noncontact_force(h + 2 * s * d)) /
-               (2 * d);
+  auto dG = [&](double s, double side) {
+    const double r = std::sqrt(s), h = r - R2;
+    const double d = 2 * r * 1e-4 * std::max(std::fabs(h), 1e-11);
+    for (const auto& t : terms_) {
+      const double sc = (R2 + t->h_cut()) * (R2 + t->h_cut());
+      if (std::fabs(s - sc) < 4 * d) {
+        const double u = s > sc ? 1.0 : s < sc ? -1.0 : side;
+        return u * (-3 * G(s) + 4 * G(s + u * d) - G(s + 2 * u * d)) / (2 * d);
       }
-    return (noncontact_force(h - 2 * d) - 8 * noncontact_force(h - d) +
-            8 * noncontact_force(h + d) - noncontact_force(h + 2 * d)) /
-           (12 * d);
+    }
+    return (G(s - 2 * d) - 8 * G(s - d) + 8 * G(s + d) - G(s + 2 * d)) / (12 * d);
   };
   double h0 = h_lo;
   for (const double h_end : ends) {
     TableSegment g;
-    g.h0 = h0;
+    g.s0 = (R2 + h0) * (R2 + h0);
+    const double s_end = (R2 + h_end) * (R2 + h_end);
     g.offset = table_F_.size();
-    // The first width is adjusted (down to half) so that h_end is the last node.
-    g.blocks = static_cast<std::size_t>(std::ceil(std::log2((h_end - h0) / first_width + 1.0)));
-    const double w = (h_end - h0) / (std::ldexp(1.0, static_cast<int>(g.blocks)) - 1.0);
+    // In r2 a width dh is about 2 r dh. The first width is adjusted (down to
+    // half) so that s_end is the last node.
+    const double w0 = 2 * (R2 + h0) * first_width;
+    g.blocks = static_cast<std::size_t>(std::ceil(std::log2((s_end - g.s0) / w0 + 1.0)));
+    const double w = (s_end - g.s0) / (std::ldexp(1.0, static_cast<int>(g.blocks)) - 1.0);
     g.inv_w = 1.0 / w;
     for (std::size_t b = 0; b < g.blocks; ++b) {
       const double q0 = std::ldexp(1.0, static_cast<int>(b));
       const double dq = q0 / static_cast<double>(per_block);
       for (int k = 0; k <= per_block; ++k) {
-        const double h = std::min(h0 + (q0 + k * dq - 1.0) * w, h_end);
+        const double sn = std::min(g.s0 + (q0 + k * dq - 1.0) * w, s_end);
         // Inside the segment: at its start the right side, at its end the left.
         const double side = k == 0 && b == 0 ? 1.0 : -1.0;
-        table_F_.push_back(noncontact_force(h));
-        table_D_.push_back(dF(h, side) * dq * w);
+        table_F_.push_back(G(sn));
+        table_D_.push_back(dG(sn, side) * dq * w);
       }
     }
     table_segments_.push_back(g);
@@ -126,18 +132,20 @@ NormalProfile::TableError NormalProfile::table_error() const {
   TableError e;
   if (!tabulated()) return e;
   // Per segment, uniform in log2(q) (every block sampled alike), 7 points per
-  // table interval.
-  for (std::size_t s = 0; s < table_segments_.size(); ++s) {
-    const TableSegment& g = table_segments_[s];
-    const double h_end = s + 1 < table_segments_.size() ? table_segments_[s + 1].h0 : range_;
-    const double q_max = (h_end - g.h0) * g.inv_w + 1.0;
+  // table interval; the error of the force pair_force(h) against noncontact_force(h).
+  for (std::size_t k = 0; k < table_segments_.size(); ++k) {
+    const TableSegment& g = table_segments_[k];
+    const double s_end = k + 1 < table_segments_.size() ? table_segments_[k + 1].s0
+                                                        : (R2_ + range_) * (R2_ + range_);
+    const double q_max = (s_end - g.s0) * g.inv_w + 1.0;
     const std::size_t n = g.blocks * table_per_block_ * 7;
-    for (std::size_t k = 0; k <= n; ++k) {
+    for (std::size_t i = 0; i <= n; ++i) {
       const double q =
-          std::exp2(std::log2(q_max) * static_cast<double>(k) / static_cast<double>(n));
-      const double h = std::min(g.h0 + (q - 1.0) / g.inv_w, h_end);
+          std::exp2(std::log2(q_max) * static_cast<double>(i) / static_cast<double>(n));
+      const double s = std::min(g.s0 + (q - 1.0) / g.inv_w, s_end);
+      const double r = std::sqrt(s), h = r - R2_;
       const double F = noncontact_force(h);
-      const double err = std::fabs(pair_force(h) - F);
+      const double err = std::fabs(pair_force_over_r(s) * r - F);
       e.max_force = std::max(e.max_force, std::fabs(F));
       if (err > e.max_abs) {
         e.max_abs = err;

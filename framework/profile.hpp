@@ -32,18 +32,26 @@ class NormalProfile {
   double unshifted_energy(double h) const;
   double unshifted_force(double h) const;
 
-  // What the pair loop uses for h >= h_x: the non-contact force, from the table
-  // when one is built (tabulate), else noncontact_force.
-  double pair_force(double h) const {
-    if (table_F_.empty()) return noncontact_force(h);
+  // What the pair loop uses for h >= h_x: F(h)/r as a function of the squared
+  // centre distance r2 = (2 R_p + h)^2, from the table when one is built
+  // (tabulate), else from noncontact_force; the force on i is then -(F/r) d
+  // with d the separation vector, and no square root or division is needed.
+  double pair_force_over_r(double r2) const {
+    if (table_F_.empty()) {
+      const double r = std::sqrt(r2);
+      return noncontact_force(r - R2_) / r;
+    }
     const TableSegment* g = table_segments_.data();
     for (std::size_t k = 1; k < table_segments_.size(); ++k)
-      if (h >= table_segments_[k].h0) g = &table_segments_[k];
-    // Octave blocks in q = (h - h0)/w + 1: block b covers q in [2^b, 2^(b+1))
+      if (r2 >= table_segments_[k].s0) g = &table_segments_[k];
+    // Octave blocks in q = (r2 - s0)/w + 1: block b covers q in [2^b, 2^(b+1))
     // with table_per_block_ equal intervals.
-    const double q = (h - g->h0) * g->inv_w + 1.0;
-    if (!(q >= 1.0)) return noncontact_force(h);
-    // q in [2^b, 2^(b+1)): b is q's binary exponent, q / 2^b - 1 its mantissa.
+    const double q = (r2 - g->s0) * g->inv_w + 1.0;
+    if (!(q >= 1.0)) {
+      const double r = std::sqrt(r2);
+      return noncontact_force(r - R2_) / r;
+    }
+    // b is q's binary exponent, q / 2^b - 1 its mantissa.
     const auto bits = std::bit_cast<std::uint64_t>(q);
     const auto b = static_cast<std::size_t>((bits >> 52) - 1023);
     if (b >= g->blocks) return 0.0;  // beyond the range
@@ -58,13 +66,15 @@ class NormalProfile {
     return (2 * t3 - 3 * t2 + 1) * table_F_[n] + (t3 - 2 * t2 + t) * table_D_[n] +
            (-2 * t3 + 3 * t2) * table_F_[n + 1] + (t3 - t2) * table_D_[n + 1];
   }
-  // Tabulates the non-contact force from h_x to range() for pair_force (only
-  // in a scene with a contact model, which bounds h from below): cubic
-  // Hermite, one segment between consecutive term cutoffs (where the shifted
-  // force has a kink), each on blocks of doubling width (the first about
-  // `first_width` wide, adjusted so that the segment's end is a node),
-  // `per_block` intervals per block. 0: off.
-  void tabulate(int per_block, double first_width = 5e-11);
+  // The same as a force at separation h: pair_force_over_r((R2 + h)^2) (R2 + h).
+  double pair_force(double h) const { return pair_force_over_r((R2_ + h) * (R2_ + h)) * (R2_ + h); }
+  // Sets the pair loop up for particles of radius R2/2, and tabulates F/r
+  // over r2 from h_x to range() (only in a scene with a contact model, which
+  // bounds h from below): cubic Hermite, one segment between consecutive term
+  // cutoffs (where the shifted force has a kink), each on blocks of doubling
+  // width (the first about `first_width` of h wide, adjusted so that the
+  // segment's end is a node), `per_block` intervals per block. 0: no table.
+  void tabulate(int per_block, double R2, double first_width = 5e-11);
   bool tabulated() const { return !table_F_.empty(); }
   // The largest |pair_force - noncontact_force| over a grid 7 times finer than
   // the table, N, and where it occurs.
@@ -92,12 +102,13 @@ class NormalProfile {
   std::unique_ptr<ContactModel> contact_;
   double range_ = 0;
   double U_at_h_x_ = 0;
-  // pair_force's table: F and (node spacing) dF/dh per node, blocks of
+  // pair_force_over_r's table: G = F/r and (node spacing) dG/dr2 per node, blocks of
   // per_block + 1 nodes, segments of `blocks` blocks from `offset`.
   struct TableSegment {
-    double h0 = 0, inv_w = 0;
+    double s0 = 0, inv_w = 0;  // in r2, m^2
     std::size_t blocks = 0, offset = 0;
   };
+  double R2_ = 0;  // 2 R_p
   std::vector<TableSegment> table_segments_;
   std::vector<double> table_F_, table_D_;
   std::size_t table_per_block_ = 0;

@@ -33,6 +33,8 @@ Scene::Scene(Medium medium, std::unique_ptr<Domain> domain, std::unique_ptr<Norm
   h_x_ = profile_->h_x();
   R2_ = 2 * medium_.R_p;
   r2_max_ = (R2_ + profile_->range()) * (R2_ + profile_->range());
+  // In contact below (2 R_p + h_x)^2: the pair loop and end_step agree on it.
+  r2_hx_ = cm_ ? (R2_ + h_x_) * (R2_ + h_x_) : 0.0;
   periodic_x_ = domain_->periodic_x();
   Lx_ = domain_->Lx();
   inv_Lx_ = periodic_x_ ? 1.0 / Lx_ : 0.0;
@@ -47,8 +49,12 @@ Scene::Scene(Medium medium, std::unique_ptr<Domain> domain, std::unique_ptr<Norm
   // Skin 0.2 R_p: at G = 6.4e4 s^-1 and dt = 1e-10 s the fastest particle needs
   // over a hundred steps to cross half of it.
   const double r_cut = 2 * medium_.R_p + std::max(profile_->range(), profile_->h_x());
-  neighbors_.configure(r_cut, 0.2 * medium_.R_p, domain_->periodic_x(), domain_->Lx(),
-                       domain_->shear_rate());
+  // end_step looks only at the near entries: those that can reach contact
+  // (2 R_p + h_x) before the next build.
+  const double skin = 0.2 * medium_.R_p;
+  const double r_near = profile_->contact() ? 2 * medium_.R_p + profile_->h_x() + skin : 0.0;
+  neighbors_.configure(r_cut, skin, domain_->periodic_x(), domain_->Lx(), domain_->shear_rate(),
+                       r_near);
 }
 
 std::unique_ptr<Scene> Scene::build(const Scenario& sc, bool place) {
@@ -88,7 +94,7 @@ std::unique_ptr<Scene> Scene::build(const Scenario& sc, bool place) {
   } catch (const Error& e) {
     throw Error(fmt::format("{}: interactions: {}", sc.source, e.what()));
   }
-  profile->tabulate(static_cast<int>(sc.numerics["pair_table"]));
+  profile->tabulate(static_cast<int>(sc.numerics["pair_table"]), 2 * sc.medium.R_p);
   std::unique_ptr<Domain> domain;
   try {
     domain = reg.make<Domain>(sc.domain_kind, sc.domain, sc.medium);
@@ -313,14 +319,20 @@ void Scene::pair_rows(const State& s, std::size_t begin, std::size_t end, const 
       separation(s, i, j, dx, dy);
       const double r2 = dx * dx + dy * dy;
       if (r2 >= r2_max_) continue;
+      if (r2 >= r2_hx_) {  // not in contact: the normal force alone
+        const double G = profile_->pair_force_over_r(r2);
+        fx[i] -= G * dx;
+        fy[i] -= G * dy;
+        fx[j] += G * dx;
+        fy[j] += G * dy;
+        continue;
+      }
       const double r = std::sqrt(r2);
       const double h = r - R2_;
       const double inv_r = 1.0 / r;
       const double nx = dx * inv_r, ny = dy * inv_r;
       double Fn, Ft = 0, Mi = 0, Mj = 0;
-      if (h >= h_x_) {
-        Fn = profile_->pair_force(h);
-      } else {
+      {
         const ContactGeom g = cm_->geometry(h);
         const double lever = 0.5 * r;
         const PairKinematics k = kinematics(s, i, j, nx, ny, lever, cc->R_star);
@@ -360,9 +372,7 @@ bool Scene::end_step() {
   const ContactModel* cm = profile_->contact();
   if (!cm) return false;
   ensure_neighbors(state);
-  const double h_x = profile_->h_x();
   const double R2 = 2 * medium_.R_p;
-  const double r2_max = (R2 + h_x) * (R2 + h_x);
   const auto H = static_cast<std::size_t>(history_size_);
   // The next contact list and its history are built in scratch storage kept
   // between steps (no allocation once it has grown), then swapped in; each
@@ -374,45 +384,42 @@ bool Scene::end_step() {
   bool changed = false;
   const ContactConstants& cc = cm->constants();
   const std::uint32_t* base = neighbors_.begin(0);
-  for (std::size_t i = 0; i < neighbors_.rows(); ++i)
-    for (const std::uint32_t* p = neighbors_.begin(i); p != neighbors_.end(i); ++p) {
-      std::int32_t& slot = pair_slot_[static_cast<std::size_t>(p - base)];
-      const std::size_t j = *p;
-      double dx, dy;
-      separation(state, i, j, dx, dy);
-      const double r2 = dx * dx + dy * dy;
-      if (!(r2 < r2_max)) {
-        slot = -1;
-        continue;
-      }
-      const double r = std::sqrt(r2);
-      if (r - R2 >= h_x) {
-        slot = -1;
-        continue;
-      }
-      Contact c{static_cast<std::uint32_t>(i), static_cast<std::uint32_t>(j), hist.size()};
-      if (slot >= 0)
-        hist.insert(hist.end(), history.begin() + static_cast<std::ptrdiff_t>(slot * H),
-                    history.begin() + static_cast<std::ptrdiff_t>((slot + 1) * H));
-      else {
-        hist.resize(hist.size() + H, 0.0);
-        changed = true;
-      }
-      if (H > 0) {
-        const ContactGeom g = cm->geometry(r - R2);
-        const PairKinematics k = kinematics(state, i, j, dx / r, dy / r, 0.5 * r, cc.R_star);
-        for (std::size_t t = 0; t < contact_terms_.size(); ++t) {
-          double* hp = hist.data() + c.offset + history_offsets_[t];
-          const int m = contact_terms_[t]->history_size();
-          std::array<double, kMaxHistory> before;
-          std::copy(hp, hp + m, before.begin());
-          contact_terms_[t]->project_history(g, cc, k, hp);
-          if (!std::equal(hp, hp + m, before.begin())) changed = true;
-        }
-      }
-      slot = static_cast<std::int32_t>(now.size());
-      now.push_back(c);
+  const std::vector<std::uint32_t>& near = neighbors_.near();
+  const std::vector<std::uint32_t>& near_rows = neighbors_.near_rows();
+  for (std::size_t e = 0; e < near.size(); ++e) {
+    std::int32_t& slot = pair_slot_[near[e]];
+    const std::size_t i = near_rows[e], j = base[near[e]];
+    double dx, dy;
+    separation(state, i, j, dx, dy);
+    const double r2 = dx * dx + dy * dy;
+    if (!(r2 < r2_hx_)) {  // not in contact (the pair loop's test)
+      slot = -1;
+      continue;
     }
+    const double r = std::sqrt(r2);
+    Contact c{static_cast<std::uint32_t>(i), static_cast<std::uint32_t>(j), hist.size()};
+    if (slot >= 0)
+      hist.insert(hist.end(), history.begin() + static_cast<std::ptrdiff_t>(slot * H),
+                  history.begin() + static_cast<std::ptrdiff_t>((slot + 1) * H));
+    else {
+      hist.resize(hist.size() + H, 0.0);
+      changed = true;
+    }
+    if (H > 0) {
+      const ContactGeom g = cm->geometry(r - R2);
+      const PairKinematics k = kinematics(state, i, j, dx / r, dy / r, 0.5 * r, cc.R_star);
+      for (std::size_t t = 0; t < contact_terms_.size(); ++t) {
+        double* hp = hist.data() + c.offset + history_offsets_[t];
+        const int m = contact_terms_[t]->history_size();
+        std::array<double, kMaxHistory> before;
+        std::copy(hp, hp + m, before.begin());
+        contact_terms_[t]->project_history(g, cc, k, hp);
+        if (!std::equal(hp, hp + m, before.begin())) changed = true;
+      }
+    }
+    slot = static_cast<std::int32_t>(now.size());
+    now.push_back(c);
+  }
   if (now.size() != contacts_.size()) changed = true;
   std::swap(contacts_, next_contacts_);
   std::swap(history, next_history_);

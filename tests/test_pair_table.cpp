@@ -1,5 +1,6 @@
-// numerics.pair_table: the tabulated non-contact force the pair loop reads,
-// against the analytic force-shifted sum it replaces.
+// numerics.pair_table: the tabulated non-contact force the pair loop reads
+// (F/r against the squared centre distance), against the analytic
+// force-shifted sum it replaces.
 #include <doctest/doctest.h>
 #include <fmt/format.h>
 
@@ -62,10 +63,11 @@ TEST_CASE("pair table: off at 0 - and never without a contact model") {
   auto s =
       test::scene_from("scenario: t\ndomain: {kind: free}\ninteractions:\n  vdw: {}\n  edl: {}\n");
   CHECK_FALSE(s->profile().tabulated());
-  // Off, pair_force is the analytic force itself.
+  // Off, pair_force is the analytic force itself (through F/r times r).
   auto off = scene_with(0);
   const NormalProfile& p = off->profile();
-  for (double h : {0.3e-9, 1e-9, 5e-9, 29e-9}) CHECK(p.pair_force(h) == p.noncontact_force(h));
+  for (double h : {0.3e-9, 1e-9, 5e-9, 29e-9})
+    CHECK(p.pair_force(h) == doctest::Approx(p.noncontact_force(h)).epsilon(4e-16));
 }
 
 TEST_CASE("pair table: a kink inside the table (edl cut at 10 nm) stays within 1e-11 F_C") {
