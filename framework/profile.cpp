@@ -69,8 +69,7 @@ double NormalProfile::force(double h) const {
 
 void NormalProfile::tabulate(int per_block, double R2, double first_width) {
   R2_ = R2;
-  table_F_.clear();
-  table_D_.clear();
+  table_FD_.clear();
   table_segments_.clear();
   if (per_block <= 0 || terms_.empty() || !contact_) return;
   table_per_block_ = static_cast<std::size_t>(per_block);
@@ -105,7 +104,7 @@ void NormalProfile::tabulate(int per_block, double R2, double first_width) {
     TableSegment g;
     g.s0 = (R2 + h0) * (R2 + h0);
     const double s_end = (R2 + h_end) * (R2 + h_end);
-    g.offset = table_F_.size();
+    g.offset = table_FD_.size() / 2;
     // In r2 a width dh is about 2 r dh. The first width is adjusted (down to
     // half) so that s_end is the last node.
     const double w0 = 2 * (R2 + h0) * first_width;
@@ -119,8 +118,8 @@ void NormalProfile::tabulate(int per_block, double R2, double first_width) {
         const double sn = std::min(g.s0 + (q0 + k * dq - 1.0) * w, s_end);
         // Inside the segment: at its start the right side, at its end the left.
         const double side = k == 0 && b == 0 ? 1.0 : -1.0;
-        table_F_.push_back(G(sn));
-        table_D_.push_back(dG(sn, side) * dq * w);
+        table_FD_.push_back(G(sn));
+        table_FD_.push_back(dG(sn, side) * dq * w);
       }
     }
     table_segments_.push_back(g);

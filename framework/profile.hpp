@@ -36,35 +36,54 @@ class NormalProfile {
   // centre distance r2 = (2 R_p + h)^2, from the table when one is built
   // (tabulate), else from noncontact_force; the force on i is then -(F/r) d
   // with d the separation vector, and no square root or division is needed.
-  double pair_force_over_r(double r2) const {
-    if (table_F_.empty()) {
+  double pair_force_over_r(double r2) const { return pair_table()(r2); }
+  // pair_force_over_r as a value the pair loop keeps in registers (its
+  // pointers and constants copied, so that the loop's stores to the force
+  // arrays cannot be taken to change them).
+  struct TableSegment {
+    double s0 = 0, inv_w = 0;  // in r2, m^2
+    std::size_t blocks = 0, offset = 0;
+  };
+  struct PairTable {
+    const NormalProfile* profile = nullptr;
+    const TableSegment* seg = nullptr;
+    std::size_t segments = 0, per_block = 0;
+    const double* FD = nullptr;  // F and D of each node, interleaved
+    double R2 = 0;
+    double analytic(double r2) const {
       const double r = std::sqrt(r2);
-      return noncontact_force(r - R2_) / r;
+      return profile->noncontact_force(r - R2) / r;
     }
-    const TableSegment* g = table_segments_.data();
-    for (std::size_t k = 1; k < table_segments_.size(); ++k)
-      if (r2 >= table_segments_[k].s0) g = &table_segments_[k];
-    // Octave blocks in q = (r2 - s0)/w + 1: block b covers q in [2^b, 2^(b+1))
-    // with table_per_block_ equal intervals.
-    const double q = (r2 - g->s0) * g->inv_w + 1.0;
-    if (!(q >= 1.0)) {
-      const double r = std::sqrt(r2);
-      return noncontact_force(r - R2_) / r;
+    double operator()(double r2) const {
+      if (segments == 0) return analytic(r2);
+      const TableSegment* g = seg;
+      for (std::size_t k = 1; k < segments; ++k)
+        if (r2 >= seg[k].s0) g = seg + k;
+      // Octave blocks in q = (r2 - s0)/w + 1: block b covers q in
+      // [2^b, 2^(b+1)) with per_block equal intervals.
+      const double q = (r2 - g->s0) * g->inv_w + 1.0;
+      if (!(q >= 1.0)) return analytic(r2);
+      // b is q's binary exponent, q / 2^b - 1 its mantissa.
+      const auto bits = std::bit_cast<std::uint64_t>(q);
+      const auto b = static_cast<std::size_t>((bits >> 52) - 1023);
+      if (b >= g->blocks) return 0.0;  // beyond the range
+      const double frac =
+          std::bit_cast<double>((bits & 0x000FFFFFFFFFFFFFull) | 0x3FF0000000000000ull) - 1.0;
+      const double u = frac * static_cast<double>(per_block);
+      auto k = static_cast<std::size_t>(u);
+      if (k >= per_block) k = per_block - 1;
+      const double t = u - static_cast<double>(k);
+      const std::size_t n = g->offset + b * (per_block + 1) + k;
+      const double* c = FD + 2 * n;  // F_n, D_n, F_n+1, D_n+1: one cache line or two
+      const double t2 = t * t, t3 = t2 * t;
+      return (2 * t3 - 3 * t2 + 1) * c[0] + (t3 - 2 * t2 + t) * c[1] + (-2 * t3 + 3 * t2) * c[2] +
+             (t3 - t2) * c[3];
     }
-    // b is q's binary exponent, q / 2^b - 1 its mantissa.
-    const auto bits = std::bit_cast<std::uint64_t>(q);
-    const auto b = static_cast<std::size_t>((bits >> 52) - 1023);
-    if (b >= g->blocks) return 0.0;  // beyond the range
-    const double frac =
-        std::bit_cast<double>((bits & 0x000FFFFFFFFFFFFFull) | 0x3FF0000000000000ull) - 1.0;
-    const double u = frac * static_cast<double>(table_per_block_);
-    auto k = static_cast<std::size_t>(u);
-    if (k >= table_per_block_) k = table_per_block_ - 1;
-    const double t = u - static_cast<double>(k);
-    const std::size_t n = g->offset + b * (table_per_block_ + 1) + k;
-    const double t2 = t * t, t3 = t2 * t;
-    return (2 * t3 - 3 * t2 + 1) * table_F_[n] + (t3 - 2 * t2 + t) * table_D_[n] +
-           (-2 * t3 + 3 * t2) * table_F_[n + 1] + (t3 - t2) * table_D_[n + 1];
+  };
+  PairTable pair_table() const {
+    return {
+        this, table_segments_.data(), table_segments_.size(), table_per_block_, table_FD_.data(),
+        R2_};
   }
   // The same as a force at separation h: pair_force_over_r((R2 + h)^2) (R2 + h).
   double pair_force(double h) const { return pair_force_over_r((R2_ + h) * (R2_ + h)) * (R2_ + h); }
@@ -75,7 +94,7 @@ class NormalProfile {
   // width (the first about `first_width` of h wide, adjusted so that the
   // segment's end is a node), `per_block` intervals per block. 0: no table.
   void tabulate(int per_block, double R2, double first_width = 5e-11);
-  bool tabulated() const { return !table_F_.empty(); }
+  bool tabulated() const { return !table_FD_.empty(); }
   // The largest |pair_force - noncontact_force| over a grid 7 times finer than
   // the table, N, and where it occurs.
   struct TableError {
@@ -104,13 +123,9 @@ class NormalProfile {
   double U_at_h_x_ = 0;
   // pair_force_over_r's table: G = F/r and (node spacing) dG/dr2 per node, blocks of
   // per_block + 1 nodes, segments of `blocks` blocks from `offset`.
-  struct TableSegment {
-    double s0 = 0, inv_w = 0;  // in r2, m^2
-    std::size_t blocks = 0, offset = 0;
-  };
   double R2_ = 0;  // 2 R_p
   std::vector<TableSegment> table_segments_;
-  std::vector<double> table_F_, table_D_;
+  std::vector<double> table_FD_;
   std::size_t table_per_block_ = 0;
 };
 

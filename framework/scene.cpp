@@ -312,15 +312,28 @@ void Scene::pair_rows(const State& s, std::size_t begin, std::size_t end, const 
   double* fx = f.fx.data();
   double* fy = f.fy.data();
   double* tq = f.torque.data();
-  for (std::size_t i = begin; i < end; ++i)
-    for (const std::uint32_t* p = neighbors_.begin(i); p != neighbors_.end(i); ++p) {
+  // Locals, not members: the stores to the force arrays could otherwise be
+  // taken to change them, and every pair would reload them.
+  const NormalProfile::PairTable table = profile_->pair_table();
+  const double r2_max = r2_max_, r2_hx = r2_hx_, L = Lx_, inv_L = inv_Lx_;
+  const bool periodic = periodic_x_;
+  const double* x = s.x.data();
+  const double* y = s.y.data();
+  const std::uint32_t* list = base;
+  for (std::size_t i = begin; i < end; ++i) {
+    const std::uint32_t* row_end = neighbors_.end(i);
+    for (const std::uint32_t* p = neighbors_.begin(i); p != row_end; ++p) {
       const std::size_t j = *p;
-      double dx, dy;
-      separation(s, i, j, dx, dy);
+      double dx = x[j] - x[i];
+      const double dy = y[j] - y[i];
+      if (periodic) {
+        const double q = dx * inv_L;
+        dx -= L * static_cast<double>(static_cast<std::int64_t>(q + (q >= 0 ? 0.5 : -0.5)));
+      }
       const double r2 = dx * dx + dy * dy;
-      if (r2 >= r2_max_) continue;
-      if (r2 >= r2_hx_) {  // not in contact: the normal force alone
-        const double G = profile_->pair_force_over_r(r2);
+      if (r2 >= r2_max) continue;
+      if (r2 >= r2_hx) {  // not in contact: the normal force alone
+        const double G = table(r2);
         fx[i] -= G * dx;
         fy[i] -= G * dy;
         fx[j] += G * dx;
@@ -339,7 +352,7 @@ void Scene::pair_rows(const State& s, std::size_t begin, std::size_t end, const 
         const double* hp = zeros;
         double* rp = nullptr;
         if (history_size_ > 0) {
-          const std::int32_t slot = pair_slot_[static_cast<std::size_t>(p - base)];
+          const std::int32_t slot = pair_slot_[static_cast<std::size_t>(p - list)];
           if (slot >= 0) {
             const std::size_t off = static_cast<std::size_t>(slot) * history_size_;
             hp = hist + off;
@@ -366,6 +379,7 @@ void Scene::pair_rows(const State& s, std::size_t begin, std::size_t end, const 
       tq[i] += Mi;
       tq[j] += Mj;
     }
+  }
 }
 
 bool Scene::end_step() {
