@@ -388,52 +388,103 @@ bool Scene::end_step() {
   ensure_neighbors(state);
   const double R2 = 2 * medium_.R_p;
   const auto H = static_cast<std::size_t>(history_size_);
-  // The next contact list and its history are built in scratch storage kept
-  // between steps (no allocation once it has grown), then swapped in; each
-  // list entry's slot is updated in place (it is read before it is written).
-  std::vector<Contact>& now = next_contacts_;
-  std::vector<double>& hist = next_history_;
-  now.clear();
-  hist.clear();
-  bool changed = false;
   const ContactConstants& cc = cm->constants();
   const std::uint32_t* base = neighbors_.begin(0);
   const std::vector<std::uint32_t>& near = neighbors_.near();
   const std::vector<std::uint32_t>& near_rows = neighbors_.near_rows();
-  for (std::size_t e = 0; e < near.size(); ++e) {
-    std::int32_t& slot = pair_slot_[near[e]];
-    const std::size_t i = near_rows[e], j = base[near[e]];
-    double dx, dy;
-    separation(state, i, j, dx, dy);
-    const double r2 = dx * dx + dy * dy;
-    if (!(r2 < r2_hx_)) {  // not in contact (the pair loop's test)
-      slot = -1;
-      continue;
+  const std::size_t n_near = near.size();
+  // Three passes over the near entries (those that can be in contact), each
+  // thread over its own contiguous share: mark the entries in contact and
+  // count them; place each thread's contacts after those of the threads
+  // before it; then fill in contacts, histories (carried over through the
+  // entry's slot, new ones at zero) and the projection of the springs. The
+  // contacts come out in entry order at any thread count, exactly as one
+  // thread makes them. Scratch storage is kept between steps.
+  in_contact_.resize(n_near);
+#ifdef _OPENMP
+  const int threads = n_near >= 2048 ? omp_get_max_threads() : 1;
+#else
+  const int threads = 1;
+#endif
+  std::vector<std::size_t>& counts = end_step_counts_;
+  counts.assign(static_cast<std::size_t>(threads) + 1, 0);
+  std::vector<Contact>& now = next_contacts_;
+  std::vector<double>& hist = next_history_;
+  int any_changed = 0;
+  auto mark = [&](std::size_t lo, std::size_t hi) {
+    std::size_t c = 0;
+    for (std::size_t e = lo; e < hi; ++e) {
+      const std::size_t i = near_rows[e], j = base[near[e]];
+      double dx, dy;
+      separation(state, i, j, dx, dy);
+      const bool in = dx * dx + dy * dy < r2_hx_;  // the pair loop's test
+      in_contact_[e] = in;
+      c += in;
     }
-    const double r = std::sqrt(r2);
-    Contact c{static_cast<std::uint32_t>(i), static_cast<std::uint32_t>(j), hist.size()};
-    if (slot >= 0)
-      hist.insert(hist.end(), history.begin() + static_cast<std::ptrdiff_t>(slot * H),
-                  history.begin() + static_cast<std::ptrdiff_t>((slot + 1) * H));
-    else {
-      hist.resize(hist.size() + H, 0.0);
-      changed = true;
-    }
-    if (H > 0) {
-      const ContactGeom g = cm->geometry(r - R2);
-      const PairKinematics k = kinematics(state, i, j, dx / r, dy / r, 0.5 * r, cc.R_star);
-      for (std::size_t t = 0; t < contact_terms_.size(); ++t) {
-        double* hp = hist.data() + c.offset + history_offsets_[t];
-        const int m = contact_terms_[t]->history_size();
-        std::array<double, kMaxHistory> before;
-        std::copy(hp, hp + m, before.begin());
-        contact_terms_[t]->project_history(g, cc, k, hp);
-        if (!std::equal(hp, hp + m, before.begin())) changed = true;
+    return c;
+  };
+  auto fill = [&](std::size_t lo, std::size_t hi, std::size_t k) {
+    bool changed = false;
+    for (std::size_t e = lo; e < hi; ++e) {
+      std::int32_t& slot = pair_slot_[near[e]];
+      if (!in_contact_[e]) {
+        slot = -1;
+        continue;
       }
+      const std::size_t i = near_rows[e], j = base[near[e]];
+      Contact c{static_cast<std::uint32_t>(i), static_cast<std::uint32_t>(j), k * H};
+      double* hp0 = hist.data() + c.offset;
+      if (slot >= 0)
+        std::copy(history.begin() + static_cast<std::ptrdiff_t>(slot * H),
+                  history.begin() + static_cast<std::ptrdiff_t>((slot + 1) * H), hp0);
+      else {
+        std::fill(hp0, hp0 + H, 0.0);
+        changed = true;
+      }
+      if (H > 0) {
+        double dx, dy;
+        separation(state, i, j, dx, dy);
+        const double r = std::sqrt(dx * dx + dy * dy);
+        const ContactGeom g = cm->geometry(r - R2);
+        const PairKinematics kin = kinematics(state, i, j, dx / r, dy / r, 0.5 * r, cc.R_star);
+        for (std::size_t t = 0; t < contact_terms_.size(); ++t) {
+          double* hp = hp0 + history_offsets_[t];
+          const int m = contact_terms_[t]->history_size();
+          std::array<double, kMaxHistory> before;
+          std::copy(hp, hp + m, before.begin());
+          contact_terms_[t]->project_history(g, cc, kin, hp);
+          if (!std::equal(hp, hp + m, before.begin())) changed = true;
+        }
+      }
+      now[k] = c;
+      slot = static_cast<std::int32_t>(k);
+      ++k;
     }
-    slot = static_cast<std::int32_t>(now.size());
-    now.push_back(c);
+    return changed;
+  };
+  if (threads == 1) {
+    const std::size_t total = mark(0, n_near);
+    now.resize(total);
+    hist.resize(total * H);
+    any_changed = fill(0, n_near, 0);
+  } else {
+#pragma omp parallel num_threads(threads) reduction(| : any_changed)
+    {
+      const auto me = static_cast<std::size_t>(omp_get_thread_num());
+      const auto team = static_cast<std::size_t>(omp_get_num_threads());
+      const std::size_t lo = n_near * me / team, hi = n_near * (me + 1) / team;
+      counts[me + 1] = mark(lo, hi);
+#pragma omp barrier
+#pragma omp single
+      {
+        for (std::size_t t = 1; t <= team; ++t) counts[t] += counts[t - 1];
+        now.resize(counts[team]);
+        hist.resize(counts[team] * H);
+      }
+      any_changed |= fill(lo, hi, counts[me]);
+    }
   }
+  bool changed = any_changed != 0;
   if (now.size() != contacts_.size()) changed = true;
   std::swap(contacts_, next_contacts_);
   std::swap(history, next_history_);

@@ -152,6 +152,8 @@ class Scene {
   // Scratch for end_step, kept to avoid allocating every step.
   std::vector<Contact> next_contacts_;
   std::vector<double> next_history_;
+  std::vector<char> in_contact_;  // per near entry
+  std::vector<std::size_t> end_step_counts_;
   bool periodic_x_ = false;
   double Lx_ = 0, inv_Lx_ = 0;
   double mass_ = 0, inertia_ = 0;
