@@ -53,8 +53,10 @@ if(COAGULUM_OPENMP)
   target_link_libraries(coagulum_core PUBLIC OpenMP::OpenMP_CXX)
 endif()
 
-add_executable(coagulum framework/main.cpp)
-target_link_libraries(coagulum PRIVATE coagulum_core CLI11::CLI11)
+# MPI (the distribution of `coagulum sweep` over ranks) only in the program.
+find_package(MPI REQUIRED COMPONENTS CXX)
+add_executable(coagulum framework/main.cpp framework/mpi/sweep_mpi.cpp)
+target_link_libraries(coagulum PRIVATE coagulum_core CLI11::CLI11 MPI::MPI_CXX)
 
 if(COAGULUM_BENCH)
   add_subdirectory(bench)

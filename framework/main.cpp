@@ -12,11 +12,13 @@
 #include "framework/error.hpp"
 #include "framework/inspect.hpp"
 #include "framework/integrator.hpp"
+#include "framework/mpi/sweep_mpi.hpp"
 #include "framework/pec.hpp"
 #include "framework/registry.hpp"
 #include "framework/runner.hpp"
 #include "framework/scenario.hpp"
 #include "framework/scene.hpp"
+#include "framework/sweep.hpp"
 
 using namespace coagulum;
 
@@ -130,6 +132,19 @@ int main(int argc, char** argv) {
                     "first bracket: theory (1 - this, 1 + 0.618 this)");
   c_pec->add_option("--t-max", pec_opt.t_max, "longest simulated time of one trial (s)");
 
+  auto* c_sweep = app.add_subcommand(
+      "sweep", "run every point x seed of a sweep file (under mpirun: shared out across ranks)");
+  std::string sweep_file;
+  SweepOptions sweep_opt;
+  bool dry_run = false;
+  c_sweep->add_option("SWEEP", sweep_file, "sweep YAML (docs/sweeps.md)")->required();
+  c_sweep->add_option("--set", sets, "override a scenario key in every run")->take_all();
+  c_sweep->add_option("--out", sweep_opt.out_dir,
+                      "output directory (default: out/sweeps/<sweep name>)");
+  c_sweep->add_flag("--retry-failed", sweep_opt.retry_failed,
+                    "run again the runs an earlier launch recorded as failed");
+  c_sweep->add_flag("--dry-run", dry_run, "list the runs with their overrides; run nothing");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -165,6 +180,20 @@ int main(int argc, char** argv) {
     } else if (c_run->parsed()) {
       run_opt.progress = !quiet;
       return run(load(file, sets), run_opt);
+    } else if (c_sweep->parsed()) {
+      if (dry_run) {
+        const SweepPlan plan = load_sweep(sweep_file, sets);
+        for (std::size_t i = 0; i < plan.runs.size(); ++i) {
+          std::string s;
+          for (const auto& o : plan.sets(i)) s += " --set " + o;
+          fmt::print("{} {}{}\n", i + 1, plan.runs[i].dir, s);
+        }
+        return 0;
+      }
+      // MPI only when mpirun started this process; a plain sweep never touches it.
+      if (launched_by_mpirun()) return run_sweep_mpi(sweep_file, sets, sweep_opt, verbose, quiet);
+      Sweep sweep(load_sweep(sweep_file, sets), sweep_opt, nullptr);
+      return run_sweep_serial(sweep);
     } else if (c_analyze->parsed()) {
       fmt::print("{}", summary_text(analyze_trajectory(traj, bond_threshold)));
     }
