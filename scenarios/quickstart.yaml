@@ -1,6 +1,6 @@
 # A quick start: 300 particles at phi = 0.40 in a 3.43 um x 1.71 um shear cell,
 # sheared hard enough (G = 6e5 s^-1, Pe = 172) to coagulate within 3e-5 s of
-# simulated time, with a lag phase first (a few minutes on 2 cores). All nine
+# simulated time, with a lag phase first (about 10 s on 2 cores). All nine
 # force plug-ins. scripts/quickstart runs it and draws the pictures.
 scenario: quickstart
 seed: 11
