@@ -346,13 +346,17 @@ void Scene::pair_rows(const State& s, std::size_t begin, std::size_t end, const 
       const double nx = dx * inv_r, ny = dy * inv_r;
       double Fn, Ft = 0, Mi = 0, Mj = 0;
       {
-        const ContactGeom g = cm_->geometry(h);
+        // The geometry end_step computed for this pair at this very state, or anew.
+        const std::int32_t slot = pair_slot_[static_cast<std::size_t>(p - list)];
+        const bool cached = slot >= 0 && static_cast<std::size_t>(slot) < geom_cache_.size() &&
+                            geom_cache_[static_cast<std::size_t>(slot)].h == h;
+        const ContactGeom g =
+            cached ? geom_cache_[static_cast<std::size_t>(slot)] : cm_->geometry(h);
         const double lever = 0.5 * r;
         const PairKinematics k = kinematics(s, i, j, nx, ny, lever, cc->R_star);
         const double* hp = zeros;
         double* rp = nullptr;
         if (history_size_ > 0) {
-          const std::int32_t slot = pair_slot_[static_cast<std::size_t>(p - list)];
           if (slot >= 0) {
             const std::size_t off = static_cast<std::size_t>(slot) * history_size_;
             hp = hist + off;
@@ -446,6 +450,7 @@ bool Scene::end_step() {
         separation(state, i, j, dx, dy);
         const double r = std::sqrt(dx * dx + dy * dy);
         const ContactGeom g = cm->geometry(r - R2);
+        geom_cache_[k] = g;  // the pair loop at this state reuses it
         const PairKinematics kin = kinematics(state, i, j, dx / r, dy / r, 0.5 * r, cc.R_star);
         for (std::size_t t = 0; t < contact_terms_.size(); ++t) {
           double* hp = hp0 + history_offsets_[t];
@@ -466,6 +471,7 @@ bool Scene::end_step() {
     const std::size_t total = mark(0, n_near);
     now.resize(total);
     hist.resize(total * H);
+    geom_cache_.resize(H > 0 ? total : 0);
     any_changed = fill(0, n_near, 0);
   } else {
 #pragma omp parallel num_threads(threads) reduction(| : any_changed)
@@ -480,6 +486,7 @@ bool Scene::end_step() {
         for (std::size_t t = 1; t <= team; ++t) counts[t] += counts[t - 1];
         now.resize(counts[team]);
         hist.resize(counts[team] * H);
+        geom_cache_.resize(H > 0 ? counts[team] : 0);
       }
       any_changed |= fill(lo, hi, counts[me]);
     }
@@ -509,6 +516,7 @@ void Scene::restore_contacts(std::vector<Contact> contacts, std::vector<double> 
   contacts_ = std::move(contacts);
   history = std::move(hist);
   slots_build_ = ~std::uint64_t{0};  // remap on the next evaluation
+  geom_cache_.clear();
 }
 
 void Scene::pack(double* y) const {

@@ -153,6 +153,9 @@ class Scene {
   std::vector<Contact> next_contacts_;
   std::vector<double> next_history_;
   std::vector<char> in_contact_;  // per near entry
+  // Per contact: the geometry end_step computed (when the contact terms keep
+  // history); the pair loop reuses it when it meets the pair at the same h.
+  std::vector<ContactGeom> geom_cache_;
   std::vector<std::size_t> end_step_counts_;
   bool periodic_x_ = false;
   double Lx_ = 0, inv_Lx_ = 0;
