@@ -283,9 +283,19 @@ void Scene::compute(const State& s, const double* hist, Forces& f, double* hist_
     const auto me = static_cast<std::size_t>(omp_get_thread_num());
     const auto team = static_cast<std::size_t>(omp_get_num_threads());
     auto share = [&](std::size_t total, std::size_t k) { return total * k / team; };
+    // Rows shared by their cost (a pair in contact costs many pairs out of
+    // contact), from the contact list alone, so that the split and with it
+    // the sums depend only on the state.
+    auto row_cut = [&](std::size_t k) {
+      if (row_cost_.size() != rows + 1) return share(rows, k);
+      const double goal = row_cost_.back() * static_cast<double>(k) / static_cast<double>(team);
+      return static_cast<std::size_t>(std::lower_bound(row_cost_.begin(), row_cost_.end(), goal) -
+                                      row_cost_.begin());
+    };
     Forces& mine = thread_forces_[me];
     mine.reset(n);
-    pair_rows(s, share(rows, me), share(rows, me + 1), hist, hist_rate, mine);
+    pair_rows(s, me == 0 ? 0 : row_cut(me), me + 1 == team ? rows : row_cut(me + 1), hist,
+              hist_rate, mine);
 #pragma omp barrier
     const std::size_t lo = share(n, me), hi = share(n, me + 1);
     for (std::size_t i = lo; i < hi; ++i) f.fx[i] = f.fy[i] = f.torque[i] = 0;
@@ -495,7 +505,18 @@ bool Scene::end_step() {
   if (now.size() != contacts_.size()) changed = true;
   std::swap(contacts_, next_contacts_);
   std::swap(history, next_history_);
+  update_row_cost();
   return changed;
+}
+
+void Scene::update_row_cost() {
+  // Prefix sums of the cost of each row: one, plus kContactCost per contact.
+  constexpr double kContactCost = 10;
+  const std::size_t n = state.size();
+  row_cost_.assign(n + 1, 0.0);
+  for (const Contact& c : contacts_)
+    if (c.i < n) row_cost_[c.i + 1] += kContactCost;
+  for (std::size_t i = 0; i < n; ++i) row_cost_[i + 1] += row_cost_[i] + 1.0;
 }
 
 void Scene::restore_contacts(std::vector<Contact> contacts, std::vector<double> hist) {
@@ -517,6 +538,7 @@ void Scene::restore_contacts(std::vector<Contact> contacts, std::vector<double> 
   history = std::move(hist);
   slots_build_ = ~std::uint64_t{0};  // remap on the next evaluation
   geom_cache_.clear();
+  update_row_cost();
 }
 
 void Scene::pack(double* y) const {

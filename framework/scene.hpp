@@ -156,6 +156,10 @@ class Scene {
   // Per contact: the geometry end_step computed (when the contact terms keep
   // history); the pair loop reuses it when it meets the pair at the same h.
   std::vector<ContactGeom> geom_cache_;
+  // Prefix sums of the pair loop's cost per neighbour row, from the contact
+  // list (update_row_cost): how the threads share the rows.
+  std::vector<double> row_cost_;
+  void update_row_cost();
   std::vector<std::size_t> end_step_counts_;
   bool periodic_x_ = false;
   double Lx_ = 0, inv_Lx_ = 0;
