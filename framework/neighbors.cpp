@@ -26,7 +26,7 @@ bool NeighborList::stale(const State& s) const {
   // difference, which is below r_cut + skin for any pair that close now.
   const double shear = G_ * dt;
   double m2 = 0;
-#pragma omp parallel for reduction(max : m2) schedule(static) if (x0_.size() >= 8192)
+#pragma omp parallel for reduction(max : m2) schedule(static) if (x0_.size() >= 512)
   for (Eigen::Index i = 0; i < x0_.size(); ++i) {
     const double dx = s.x[i] - x0_[i] - shear * y0_[i], dy = s.y[i] - y0_[i];
     m2 = std::max(m2, dx * dx + dy * dy);

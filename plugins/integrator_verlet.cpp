@@ -23,6 +23,11 @@
 namespace coagulum {
 namespace {
 
+// From this many particles on, the per-particle updates run on the scene's
+// OpenMP threads (as its force loop does), so that no thread idles between
+// force evaluations.
+constexpr std::size_t kParallel = 512;
+
 class Verlet final : public Integrator {
  public:
   Verlet(const Params& p, const Medium& m)
@@ -117,6 +122,7 @@ class Verlet final : public Integrator {
     const double* fx = f_.fx.data();
     const double* fy = f_.fy.data();
     const double* tq = f_.torque.data();
+#pragma omp parallel for schedule(static) if (kParallel <= n)
     for (std::size_t i = 0; i < n; ++i) {
       vx[i] += a * fx[i];
       vy[i] += a * fy[i];
@@ -129,6 +135,7 @@ class Verlet final : public Integrator {
     double* y = s.y.data();
     const double* vx = s.vx.data();
     const double* vy = s.vy.data();
+#pragma omp parallel for schedule(static) if (kParallel <= n)
     for (std::size_t i = 0; i < n; ++i) {
       x[i] += dt * vx[i];
       y[i] += dt * vy[i];
@@ -144,7 +151,9 @@ class Verlet final : public Integrator {
     double u0 = 0;
     const bool linear = dom.linear_shear_flow(u0);
     const double G = dom.shear_rate();
-    for (std::size_t i = 0; i < s.size(); ++i) {
+    const std::size_t n = s.size();
+#pragma omp parallel for schedule(static) if (kParallel <= n && linear)
+    for (std::size_t i = 0; i < n; ++i) {
       double ux = G * s.y[i] + u0, uy = 0;
       if (!linear) dom.fluid_velocity(s.x[i], s.y[i], ux, uy);
       s.vx[i] = ux + (s.vx[i] - ux) * ev;
