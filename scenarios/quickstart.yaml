@@ -1,5 +1,5 @@
 # A quick start: 300 particles at phi = 0.40 in a 3.43 um x 1.71 um shear cell,
-# sheared hard enough (G = 6e5 s^-1, Pe = 172) to coagulate within 3e-5 s of
+# sheared hard enough (G = 6e5 s^-1, Pe = 172) to coagulate within 4e-5 s of
 # simulated time, with a lag phase first (about 10 s on 2 cores). All nine
 # force plug-ins. scripts/quickstart runs it and draws the pictures.
 scenario: quickstart
@@ -18,4 +18,4 @@ interactions:
   stokes_drag:        {}
   fluid_torque:       {}
 integrator: { kind: verlet, dt: 1e-10 }
-run:        { t_end: 3e-5, sample_dt: 2e-7 }
+run:        { t_end: 4e-5, sample_dt: 2e-7 }
