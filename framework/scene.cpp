@@ -30,11 +30,10 @@ Scene::Scene(Medium medium, std::unique_ptr<Domain> domain, std::unique_ptr<Norm
       inertia_(medium.inertia()) {
   set_exact_drag(false);
   cm_ = profile_->contact();
-  h_x_ = profile_->h_x();
   R2_ = 2 * medium_.R_p;
   r2_max_ = (R2_ + profile_->range()) * (R2_ + profile_->range());
   // In contact below (2 R_p + h_x)^2: the pair loop and end_step agree on it.
-  r2_hx_ = cm_ ? (R2_ + h_x_) * (R2_ + h_x_) : 0.0;
+  r2_hx_ = cm_ ? (R2_ + profile_->h_x()) * (R2_ + profile_->h_x()) : 0.0;
   periodic_x_ = domain_->periodic_x();
   Lx_ = domain_->Lx();
   inv_Lx_ = periodic_x_ ? 1.0 / Lx_ : 0.0;

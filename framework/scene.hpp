@@ -140,7 +140,7 @@ class Scene {
   bool exact_drag_ = false;
   // Pair-loop constants, fixed at set-up.
   const ContactModel* cm_ = nullptr;
-  double h_x_ = 0, R2_ = 0, r2_max_ = 0, r2_hx_ = 0;
+  double R2_ = 0, r2_max_ = 0, r2_hx_ = 0;
   std::vector<Wall> walls_;
   int history_size_ = 0;
   std::vector<Contact> contacts_;
