@@ -29,6 +29,7 @@
 #include "framework/error.hpp"
 #include "framework/integrator.hpp"
 #include "framework/neighbors.hpp"
+#include "framework/numerics.hpp"
 #include "framework/registry.hpp"
 #include "framework/scenario.hpp"
 #include "framework/scene.hpp"
@@ -192,19 +193,10 @@ void export_lammps_params(const std::string& path, const Scene& s, const Scenari
   // LAMMPS's damping tsuji takes the restitution coefficient e and uses
   // alpha(e) from the same fit as normal_dissipation: invert it (alpha falls
   // monotonically with e on [0, 1]).
-  auto tsuji = [](double e) {
-    const double c[] = {1.2728, -4.2783, 11.087, -22.348, 27.467, -18.022, 4.8218};
-    double a = 0, p = 1;
-    for (double ck : c) {
-      a += ck * p;
-      p *= e;
-    }
-    return a;
-  };
   double lo = 0, hi = 1;
   for (int it = 0; it < 100; ++it) {
     const double mid = 0.5 * (lo + hi);
-    (tsuji(mid) > alpha_f ? lo : hi) = mid;
+    (tsuji_alpha(mid) > alpha_f ? lo : hi) = mid;
   }
   var("restitution", 0.5 * (lo + hi), "-, Tsuji's alpha(e) = alpha_f");
   var("alpha_f", alpha_f, "-");

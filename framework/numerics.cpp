@@ -83,4 +83,14 @@ bool largest_root_below(const std::function<double(double)>& f, double lo, doubl
   return false;
 }
 
+double tsuji_alpha(double e) {
+  const double c[] = {1.2728, -4.2783, 11.087, -22.348, 27.467, -18.022, 4.8218};
+  double a = 0, p = 1;
+  for (double ck : c) {
+    a += ck * p;
+    p *= e;
+  }
+  return a;
+}
+
 }  // namespace coagulum

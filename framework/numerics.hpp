@@ -13,4 +13,8 @@ double find_root(const std::function<double(double)>& f, double a, double b, dou
 bool largest_root_below(const std::function<double(double)>& f, double lo, double hi, int n,
                         double& root);
 
+// Tsuji's fit of the damping ratio alpha against the restitution coefficient
+// e (MODEL.md §5), a polynomial in e falling monotonically on [0, 1].
+double tsuji_alpha(double e);
+
 }  // namespace coagulum

@@ -251,6 +251,8 @@ class LogScope {
   std::vector<std::pair<spdlog::sink_ptr, spdlog::level::level_enum>> saved_;
 };
 
+}  // namespace
+
 std::string duration_text(double s) {
   if (!std::isfinite(s) || s < 0) return "?";
   const auto t = static_cast<long long>(std::llround(s));
@@ -258,6 +260,8 @@ std::string duration_text(double s) {
   if (t < 3600) return fmt::format("{}m{:02}s", t / 60, t % 60);
   return fmt::format("{}h{:02}m", t / 3600, (t / 60) % 60);
 }
+
+namespace {
 
 // The progress bar on a terminal, a log line every ~10 % elsewhere (always in
 // run.log).

@@ -46,6 +46,9 @@ struct RunResult {
   bool complete = false;  // reached run.t_end (false: stopped by a signal)
 };
 
+// A duration for progress lines: 42s, 3m07s, 2h05m ("?" when not finite).
+std::string duration_text(double seconds);
+
 // Throws Error with a message naming what failed and what was kept on disk.
 RunResult run_scenario(const Scenario& sc, const RunOptions& opt = {});
 

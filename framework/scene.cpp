@@ -328,17 +328,13 @@ void Scene::pair_rows(const State& s, std::size_t begin, std::size_t end, const 
   const bool periodic = periodic_x_;
   const double* x = s.x.data();
   const double* y = s.y.data();
-  const std::uint32_t* list = base;
   for (std::size_t i = begin; i < end; ++i) {
     const std::uint32_t* row_end = neighbors_.end(i);
     for (const std::uint32_t* p = neighbors_.begin(i); p != row_end; ++p) {
       const std::size_t j = *p;
       double dx = x[j] - x[i];
       const double dy = y[j] - y[i];
-      if (periodic) {
-        const double q = dx * inv_L;
-        dx -= L * static_cast<double>(static_cast<std::int64_t>(q + (q >= 0 ? 0.5 : -0.5)));
-      }
+      if (periodic) dx = nearest_image(dx, L, inv_L);
       const double r2 = dx * dx + dy * dy;
       if (r2 >= r2_max) continue;
       if (r2 >= r2_hx) {  // not in contact: the normal force alone
@@ -356,7 +352,7 @@ void Scene::pair_rows(const State& s, std::size_t begin, std::size_t end, const 
       double Fn, Ft = 0, Mi = 0, Mj = 0;
       {
         // The geometry end_step computed for this pair at this very state, or anew.
-        const std::int32_t slot = pair_slot_[static_cast<std::size_t>(p - list)];
+        const std::int32_t slot = pair_slot_[static_cast<std::size_t>(p - base)];
         const bool cached = slot >= 0 && static_cast<std::size_t>(slot) < geom_cache_.size() &&
                             geom_cache_[static_cast<std::size_t>(slot)].h == h;
         const ContactGeom g =

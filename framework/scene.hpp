@@ -100,16 +100,17 @@ class Scene {
   std::uint64_t rhs_evaluations() const { return rhs_evaluations_; }
   const NeighborList& neighbors() const { return neighbors_; }
 
+  // dx reduced to its nearest periodic image: dx / L rounded to an integer by
+  // truncation of +-0.5, which needs no rounding-mode instruction.
+  static double nearest_image(double dx, double L, double inv_L) {
+    const double q = dx * inv_L;
+    return dx - L * static_cast<double>(static_cast<std::int64_t>(q + (q >= 0 ? 0.5 : -0.5)));
+  }
   // Separation vector from i to j under the domain's periodicity.
   void separation(const State& s, std::size_t i, std::size_t j, double& dx, double& dy) const {
     dx = s.x[j] - s.x[i];
     dy = s.y[j] - s.y[i];
-    if (periodic_x_) {
-      // The nearest image: dx / Lx rounded to an integer (by truncation of
-      // +-0.5, which needs no rounding-mode instruction).
-      const double q = dx * inv_Lx_;
-      dx -= Lx_ * static_cast<double>(static_cast<std::int64_t>(q + (q >= 0 ? 0.5 : -0.5)));
-    }
+    if (periodic_x_) dx = nearest_image(dx, Lx_, inv_Lx_);
   }
   // Total potential energy (pair + wall) of state s, J.
   double potential_energy(const State& s) const;

@@ -189,14 +189,6 @@ std::string csv_field(const std::string& s) {
 
 std::string number(const std::optional<double>& x) { return x ? fmt::format("{}", *x) : ""; }
 
-std::string duration_text(double s) {
-  if (!std::isfinite(s) || s < 0) return "?";
-  const auto t = static_cast<long long>(std::llround(s));
-  if (t < 60) return fmt::format("{}s", t);
-  if (t < 3600) return fmt::format("{}m{:02}s", t / 60, t % 60);
-  return fmt::format("{}h{:02}m", t / 3600, (t / 60) % 60);
-}
-
 std::size_t quantity(const char* name) {
   for (std::size_t q = 0; q < kSweepQuantities.size(); ++q)
     if (std::string(kSweepQuantities[q]) == name) return q;

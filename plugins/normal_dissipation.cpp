@@ -3,21 +3,11 @@
 #include <cmath>
 
 #include "framework/error.hpp"
+#include "framework/numerics.hpp"
 #include "framework/registry.hpp"
 
 namespace coagulum {
 namespace {
-
-// Tsuji's fit of alpha against the restitution coefficient e (§5).
-double tsuji_alpha(double e) {
-  const double c[] = {1.2728, -4.2783, 11.087, -22.348, 27.467, -18.022, 4.8218};
-  double a = 0, p = 1;
-  for (double ck : c) {
-    a += ck * p;
-    p *= e;
-  }
-  return a;
-}
 
 class NormalDissipation final : public ContactTerm {
  public:

@@ -214,8 +214,6 @@ class StepGuard {
     const double w = std::sqrt(2 * k / scene.medium().mass());
     if (dt_ * w > max_) refuse(w, fmt::format("contact stiffness {:.3g} N/m", k), scene.state.t);
   }
-
- private:
   void refuse(double w, const std::string& what, double t) const {
     if (dt_ * w <= max_) return;
     throw Error(fmt::format(
