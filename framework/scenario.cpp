@@ -327,6 +327,20 @@ void construct(const PluginInfo& info, const Params& p, const Medium& m) {
   }
 }
 
+// Why a scenario name cannot be a directory of its own (empty when it can).
+std::string name_problem(const std::string& name) {
+  if (name.empty()) return "the name is empty";
+  if (name == "." || name == "..") return fmt::format("'{}' is not a name", name);
+  if (name.size() > 255) return fmt::format("the name is {} bytes long, at most 255", name.size());
+  for (const char c : name) {
+    if (c == '/') return "the name contains '/'";
+    if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f)
+      return fmt::format("the name contains the control character {:#04x}",
+                         static_cast<unsigned char>(c));
+  }
+  return {};
+}
+
 }  // namespace
 
 const char* builtin_scenario_text() {
@@ -435,6 +449,11 @@ Scenario parse_scenario(const std::string& text, const std::string& source,
   else if (!n.IsScalar())
     v.error(place(root, "scenario"), "scenario",
             fmt::format("expected a name, got {}", node_type(n)));
+  else if (const std::string why = name_problem(n.Scalar()); !why.empty())
+    v.error(place(root, "scenario"), "scenario",
+            fmt::format("{} (a name is one path component: the default output directory is "
+                        "out/<name>)",
+                        why));
   else
     sc.name = n.Scalar();
   res["scenario"] = sc.name;
