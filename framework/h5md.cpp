@@ -487,6 +487,7 @@ TrajectoryWriter::TrajectoryWriter(const std::string& path, const TrajectoryHead
     write_string_dataset(m.parameters, "version", COAGULUM_VERSION);
     write_attr_i64(m.parameters, "samples", 0);
     write_attr_i64(m.parameters, "frames", 0);
+    if (!h.run_id.empty()) write_attr_str(m.parameters, "run_id", h.run_id);
     check_ok(H5Fflush(m.file, H5F_SCOPE_LOCAL), "flushing");
     m.open_fd(path);
     m.reserve_space();
@@ -713,6 +714,13 @@ std::string TrajectoryReader::creator_version() const {
   });
 }
 
+std::string TrajectoryReader::run_id() const {
+  return reading(path_, [&] {
+    Id p = open_group(impl_->file, "parameters");
+    return H5Aexists(p, "run_id") > 0 ? read_attr_strs(p, "run_id").at(0) : std::string();
+  });
+}
+
 std::vector<std::int64_t> TrajectoryReader::frame_steps() const {
   return reading(path_, [&] {
     return impl_->position.read_1d<std::int64_t>(impl_->position.step, H5T_NATIVE_INT64, frames_);
@@ -799,6 +807,7 @@ void write_checkpoint_file(const std::string& tmp, const Checkpoint& c) {
   write_attr_i64(f, "format_version", 1);
   write_attr_str(f, "version", COAGULUM_VERSION);
   write_attr_str(f, "integrator", c.integrator_kind);
+  if (!c.run_id.empty()) write_attr_str(f, "run_id", c.run_id);
   write_attr_i64(f, "threads", c.threads);
   write_attr_u64(f, "samples", c.samples);
   write_attr_u64(f, "frames", c.frames);
@@ -891,6 +900,7 @@ Checkpoint read_checkpoint(const std::string& path) {
     const auto fv = read_attr_scalar<std::int64_t>(f, "format_version", H5T_NATIVE_INT64);
     if (fv != 1) throw H5Failure(fmt::format("checkpoint format {} is not known here", fv));
     c.integrator_kind = read_attr_strs(f, "integrator").at(0);
+    if (H5Aexists(f, "run_id") > 0) c.run_id = read_attr_strs(f, "run_id").at(0);
     c.threads = static_cast<int>(read_attr_scalar<std::int64_t>(f, "threads", H5T_NATIVE_INT64));
     c.samples = read_attr_scalar<std::uint64_t>(f, "samples", H5T_NATIVE_UINT64);
     c.frames = read_attr_scalar<std::uint64_t>(f, "frames", H5T_NATIVE_UINT64);

@@ -16,7 +16,7 @@
 //                              step, time, value int64 [T]
 //   /parameters                scenario_yaml (the resolved scenario), version (strings);
 //                              attrs samples, frames: how many observable samples and
-//                              particle frames are complete on disk
+//                              particle frames are complete on disk; attr run_id (string)
 //
 // Every series is an extensible chunked dataset, appended sample by sample; the
 // file is flushed after each sample and only then are the counts in
@@ -41,6 +41,7 @@ struct TrajectoryHeader {
   double Lx = 0, Ly = 0;    // box edges, written when periodic_x
   std::string scenario_yaml;
   std::string author = "unknown";
+  std::string run_id;  // written as /parameters@run_id when not empty
 };
 
 class TrajectoryWriter {
@@ -101,6 +102,7 @@ class TrajectoryReader {
   std::string scenario_yaml() const;
   std::string version() const;
   std::string creator_version() const;
+  std::string run_id() const;  // empty when the file has none
 
   std::vector<std::int64_t> frame_steps() const;
   std::vector<double> frame_times() const;
@@ -124,6 +126,7 @@ class TrajectoryReader {
 
 // Everything a run needs to continue exactly where it stopped.
 struct Checkpoint {
+  std::string run_id;  // that of the trajectory it continues; empty in older files
   std::string scenario_yaml;
   std::string integrator_kind;
   int threads = 1;          // OpenMP threads of the run that wrote it
