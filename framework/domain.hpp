@@ -23,6 +23,13 @@ class Domain {
   virtual bool periodic_x() const { return false; }
   virtual double Lx() const { return 0; }  // period when periodic_x()
   virtual std::vector<Wall> walls() const { return {}; }
+  // Whether a particle centre at (x, y) lies in the domain: on the particles'
+  // side of every wall (whatever the radius; a periodic x is never left).
+  virtual bool contains(double /*x*/, double y) const {
+    for (const Wall& w : walls())
+      if (!(w.side * (y - w.y) >= 0)) return false;
+    return true;
+  }
   // The undisturbed fluid velocity at (x, y) and its local rotation rate omega/2.
   virtual void fluid_velocity(double /*x*/, double /*y*/, double& ux, double& uy) const {
     ux = 0;
