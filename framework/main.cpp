@@ -115,8 +115,12 @@ int main(int argc, char** argv) {
   add_common(c_run, false);
   RunOptions run_opt;
   c_run->add_option("--out", run_opt.out_dir, "output directory (default: out/<scenario name>)");
-  c_run->add_flag("--resume", run_opt.resume,
-                  "continue from the checkpoint in the output directory");
+  auto* o_resume = c_run->add_flag("--resume", run_opt.resume,
+                                   "continue from the checkpoint in the output directory");
+  c_run
+      ->add_flag("--overwrite", run_opt.overwrite,
+                 "replace the results of an earlier run in the output directory")
+      ->excludes(o_resume);
   auto* c_analyze =
       app.add_subcommand("analyze", "recompute aggregates and kinetics from a saved trajectory");
   std::string traj;

@@ -5,6 +5,7 @@
 #include <pwd.h>
 #include <spdlog/sinks/basic_file_sink.h>
 #include <spdlog/spdlog.h>
+#include <sys/file.h>
 #include <unistd.h>
 #include <yaml-cpp/yaml.h>
 
@@ -18,6 +19,8 @@
 #include <filesystem>
 #include <fstream>
 #include <memory>
+#include <optional>
+#include <random>
 #ifdef _OPENMP
 #include <omp.h>
 #endif
@@ -358,6 +361,15 @@ class SignalScope {
 
 // ---------------------------------------------------------------- helpers
 
+// Whether p exists; a path that cannot be looked at (a symlink loop, a
+// directory we may not enter) is an Error naming it.
+bool present(const fs::path& p) {
+  std::error_code ec;
+  const bool e = fs::exists(p, ec);
+  if (ec) throw Error(fmt::format("{}: {}", p.string(), ec.message()));
+  return e;
+}
+
 void prepare_directory(const fs::path& dir) {
   std::error_code ec;
   if (fs::exists(dir, ec) && !fs::is_directory(dir, ec))
@@ -377,6 +389,55 @@ void prepare_directory(const fs::path& dir) {
   fs::remove(probe, ec);
 }
 
+// DIR/.lock, locked (flock) for the whole run and holding the pid of the
+// process that runs there: a second run into the same directory is refused
+// before it reads or writes anything else there.
+class DirLock {
+ public:
+  explicit DirLock(const fs::path& dir) {
+    const fs::path path = dir / ".lock";
+    fd_ = ::open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+    if (fd_ < 0)
+      throw Error(fmt::format("cannot write to the output directory {}: {}", dir.string(),
+                              std::strerror(errno)));
+    if (::flock(fd_, LOCK_EX | LOCK_NB) != 0) {
+      const int err = errno;
+      if (err == EWOULDBLOCK) {
+        char buf[32] = {};
+        const ssize_t got = ::pread(fd_, buf, sizeof buf - 1, 0);
+        ::close(fd_);
+        const std::string pid = got > 0 ? std::string(buf, static_cast<std::size_t>(got)) : "";
+        throw Error(fmt::format(
+            "the output directory {} is in use by another run{} (it holds the lock {}): wait "
+            "for that run to end, or choose another --out",
+            dir.string(), pid.empty() ? "" : fmt::format(" of process {}", pid), path.string()));
+      }
+      // A file system without locks: the run goes on unguarded.
+      spdlog::warn("{}: cannot lock ({}); nothing stops a second run into {}", path.string(),
+                   std::strerror(err), dir.string());
+    }
+    const std::string pid = std::to_string(::getpid());
+    if (::ftruncate(fd_, 0) != 0 ||
+        ::pwrite(fd_, pid.data(), pid.size(), 0) != static_cast<ssize_t>(pid.size()))
+      spdlog::debug("{}: cannot record the pid: {}", path.string(), std::strerror(errno));
+  }
+  ~DirLock() { ::close(fd_); }
+  DirLock(const DirLock&) = delete;
+  DirLock& operator=(const DirLock&) = delete;
+
+ private:
+  int fd_ = -1;
+};
+
+// 128 random bits, made when a run is created and kept by its trajectory and
+// every checkpoint, so that a resume can tell files of different runs apart.
+std::string new_run_id() {
+  std::random_device rd;
+  std::uint64_t w[2];
+  for (auto& x : w) x = (static_cast<std::uint64_t>(rd()) << 32) ^ rd();
+  return fmt::format("{:016x}{:016x}", w[0], w[1]);
+}
+
 int thread_count() {
 #ifdef _OPENMP
   return omp_get_max_threads();
@@ -393,8 +454,10 @@ std::string emit(const YAML::Node& n) {
 }
 
 // The first place where two resolved scenarios differ, ignoring what a resumed
-// run may change: the run's end and output cadence, and the analysis.
-std::string first_difference(const YAML::Node& a, const YAML::Node& b, const std::string& path) {
+// run may change: the run's end and output cadence, and the analysis. a is
+// the checkpoint's; b_absent says where a key only a has is missing.
+std::string first_difference(const YAML::Node& a, const YAML::Node& b, const std::string& path,
+                             const char* b_absent = "absent now") {
   auto here = [&](const std::string& what) {
     return fmt::format("{}{}", path.empty() ? "(top level)" : path, what);
   };
@@ -410,7 +473,7 @@ std::string first_difference(const YAML::Node& a, const YAML::Node& b, const std
   if (a.IsSequence()) {
     if (a.size() != b.size()) return here(": differs in length");
     for (std::size_t k = 0; k < a.size(); ++k) {
-      auto d = first_difference(a[k], b[k], fmt::format("{}[{}]", path, k));
+      auto d = first_difference(a[k], b[k], fmt::format("{}[{}]", path, k), b_absent);
       if (!d.empty()) return d;
     }
     return {};
@@ -428,17 +491,22 @@ std::string first_difference(const YAML::Node& a, const YAML::Node& b, const std
       if (std::find(ignored.begin(), ignored.end(), p) != ignored.end()) continue;
       const YAML::Node x = a[k], y = b[k];
       if (!x.IsDefined() || !y.IsDefined())
-        return fmt::format("{}: {}", p, x.IsDefined() ? "absent now" : "absent in the checkpoint");
-      auto d = first_difference(x, y, p);
+        return fmt::format("{}: {}", p, x.IsDefined() ? b_absent : "absent in the checkpoint");
+      auto d = first_difference(x, y, p, b_absent);
       if (!d.empty()) return d;
     }
   }
   return {};
 }
 
+// The index of the last sample: the one at t_end (a run to t_end > 0 has one
+// beyond t = 0, however short).
+std::size_t sample_count(double t_end, double dt) {
+  const auto n = static_cast<std::size_t>(std::max(0.0, std::ceil(t_end / dt - 1e-9)));
+  return t_end > 0 ? std::max<std::size_t>(n, 1) : n;
+}
 std::size_t sample_count(const Scenario& sc) {
-  const double t_end = sc.run["t_end"], dt = sc.run["sample_dt"];
-  return static_cast<std::size_t>(std::ceil(t_end / dt - 1e-9));
+  return sample_count(sc.run["t_end"], sc.run["sample_dt"]);
 }
 // Samples lie on the grid k sample_dt, so that a run continued to a later
 // t_end samples at the very times one longer run would; the last one is at
@@ -450,43 +518,185 @@ double sample_time(const Scenario& sc, std::size_t k) {
   return t_end;
 }
 
-// A fresh run in a directory that holds an unfinished one would throw its
-// checkpoint away: that takes an explicit choice.
-void refuse_to_discard(const fs::path& ckpt_path) {
-  if (!fs::exists(ckpt_path)) return;
-  std::size_t wanted = 0, have = 0;
-  double t = 0;
+// Round-off in sample times: a state this close to run.t_end has reached it.
+double time_tolerance(const Scenario& sc) {
+  return 1e-9 * std::min<double>(sc.run["sample_dt"], sc.run["t_end"]);
+}
+
+YAML::Node load_yaml(const std::string& text, const std::string& where) {
   try {
-    const Checkpoint c = read_checkpoint(ckpt_path.string());
-    const YAML::Node run = YAML::Load(c.scenario_yaml)["run"];
-    wanted = static_cast<std::size_t>(
-                 std::ceil(run["t_end"].as<double>() / run["sample_dt"].as<double>() - 1e-9)) +
-             1;
-    have = c.samples;
-    t = c.state.t;
-  } catch (const std::exception&) {
-    return;  // not a checkpoint one could continue from
+    return YAML::Load(text);
+  } catch (const YAML::Exception& e) {
+    throw Error(fmt::format("{}: the stored scenario cannot be read: {}", where, e.what()));
   }
-  if (have < wanted)
+}
+
+// A fresh run replaces what an earlier one left in its directory only when
+// told to (--overwrite); an unfinished run is continued with --resume.
+void refuse_to_replace(const fs::path& dir, bool overwrite) {
+  if (overwrite) return;
+  const fs::path traj = dir / "trajectory.h5", ckpt = dir / "checkpoint.h5",
+                 summary = dir / "summary.yaml";
+  if (present(ckpt)) {
+    std::size_t wanted = 0, have = 0;
+    double t = 0;
+    try {
+      const Checkpoint c = read_checkpoint(ckpt.string());
+      const YAML::Node run = load_yaml(c.scenario_yaml, ckpt.string())["run"];
+      wanted = sample_count(run["t_end"].as<double>(), run["sample_dt"].as<double>()) + 1;
+      have = c.samples;
+      t = c.state.t;
+    } catch (const std::exception& e) {
+      if (present(traj))
+        throw Error(fmt::format(
+            "{} holds a run whose checkpoint cannot be read: {}; --overwrite to start afresh "
+            "(its trajectory {} is then lost), or choose another --out",
+            dir.string(), e.what(), traj.string()));
+    }
+    if (have < wanted)
+      throw Error(fmt::format(
+          "{} holds an unfinished run (checkpoint at t = {:.6g} s, sample {} of {}): continue it "
+          "with --resume, or --overwrite to start afresh (or choose another --out)",
+          dir.string(), t, have, wanted));
+  }
+  std::string found;
+  for (const auto& f : {traj, ckpt, summary})
+    if (present(f)) found += (found.empty() ? "" : ", ") + f.filename().string();
+  if (!found.empty())
     throw Error(fmt::format(
-        "{} holds an unfinished run (checkpoint at t = {:.6g} s, sample {} of {}): continue it "
-        "with --resume, or remove the checkpoint (or choose another --out) to start afresh",
-        ckpt_path.parent_path().string(), t, have, wanted));
+        "{} holds the results of an earlier run ({}): --overwrite replaces them, or choose "
+        "another --out",
+        dir.string(), found));
+}
+
+// Why a particle state is not one a run can be in (empty when it is): a
+// centre outside the domain, a value that is not finite, two centres closer
+// than R_p (far deeper than any contact gets).
+std::string state_problem(const Scene& scene, const State& s, double R_p) {
+  const Domain& d = scene.domain();
+  const std::size_t n = s.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!std::isfinite(s.x[i]) || !std::isfinite(s.y[i]) || !std::isfinite(s.vx[i]) ||
+        !std::isfinite(s.vy[i]) || !std::isfinite(s.omega[i]))
+      return fmt::format(
+          "particle {} has a value that is not finite (x = {}, y = {}, vx = {}, "
+          "vy = {}, omega = {})",
+          i, s.x[i], s.y[i], s.vx[i], s.vy[i], s.omega[i]);
+    if (!d.contains(s.x[i], s.y[i]))
+      return fmt::format("particle {} at (x, y) = ({:.6g}, {:.6g}) m is outside the domain", i,
+                         s.x[i], s.y[i]);
+  }
+  // Sorted by x (wrapped, with the images of the first R_p beyond the period),
+  // each centre needs comparing only with those less than R_p further on.
+  const double L = d.periodic_x() ? d.Lx() : 0;
+  std::vector<std::pair<double, std::size_t>> by_x;
+  by_x.reserve(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const double x = L > 0 ? s.x[i] - L * std::floor(s.x[i] / L) : s.x[i];
+    by_x.emplace_back(x, i);
+    if (L > 0 && x < R_p) by_x.emplace_back(x + L, i);
+  }
+  std::sort(by_x.begin(), by_x.end());
+  for (std::size_t a = 0; a < by_x.size(); ++a)
+    for (std::size_t b = a + 1; b < by_x.size() && by_x[b].first - by_x[a].first < R_p; ++b) {
+      const std::size_t i = by_x[a].second, j = by_x[b].second;
+      if (i == j) continue;
+      double dx, dy;
+      scene.separation(s, i, j, dx, dy);
+      if (const double r = std::hypot(dx, dy); r < R_p)
+        return fmt::format(
+            "particles {} and {} are {:.6g} m apart, centre to centre, less than R_p = {:.6g} m",
+            std::min(i, j), std::max(i, j), r, R_p);
+    }
+  return {};
+}
+
+// A particle centre outside the domain (or not finite): what to report.
+std::string escape_problem(const Scenario& sc, const Scene& scene, const State& s) {
+  const Domain& d = scene.domain();
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    const double x = s.x[i], y = s.y[i];
+    if (std::isfinite(x) && std::isfinite(y) && d.contains(x, y)) continue;
+    std::string where = "outside the domain";
+    for (const Wall& w : d.walls())
+      if (!(w.side * (y - w.y) >= 0)) where = fmt::format("beyond the wall at y = {:.6g} m", w.y);
+    if (!std::isfinite(x) || !std::isfinite(y)) where = "not finite";
+    return fmt::format(
+        "particle {} left the domain by t = {:.6g} s: its centre (x, y) = ({:.6g}, {:.6g}) m is "
+        "{} ({})",
+        i, s.t, x, y, where,
+        sc.has_interaction("hydration_wall") || d.walls().empty()
+            ? "a smaller time step (integrator) may keep it in"
+            : "nothing keeps particles off the walls without the `hydration_wall` interaction: "
+              "add it to interactions, or take a smaller time step (integrator)");
+  }
+  return {};
 }
 
 }  // namespace
 
 // ---------------------------------------------------------------- run
 
-RunResult run_scenario(const Scenario& sc, const RunOptions& opt) {
+namespace {
+
+RunResult run_in(const Scenario& sc, const RunOptions& opt) {
+  if (opt.resume && opt.overwrite)
+    throw Error("--resume and --overwrite exclude each other: continue the run, or replace it");
   const fs::path dir = opt.out_dir.empty() ? fs::path("out") / sc.name : fs::path(opt.out_dir);
   const fs::path traj_path = dir / "trajectory.h5", ckpt_path = dir / "checkpoint.h5",
                  summary_path = dir / "summary.yaml";
-  if (opt.resume && !fs::exists(ckpt_path))
+  if (opt.resume && !present(ckpt_path))
     throw Error(
         fmt::format("--resume: there is no checkpoint {} to continue from", ckpt_path.string()));
-  if (!opt.resume) refuse_to_discard(ckpt_path);
   prepare_directory(dir);
+  const DirLock lock(dir);
+  std::optional<Checkpoint> restored;
+  std::string run_id;
+  if (opt.resume) {
+    try {
+      restored = read_checkpoint(ckpt_path.string());
+    } catch (const Error& e) {
+      throw Error(fmt::format("--resume: the checkpoint cannot be read: {}", e.what()));
+    }
+    const Checkpoint& c = *restored;
+    std::string traj_id, traj_yaml;
+    std::size_t traj_n = 0;
+    try {
+      TrajectoryReader r(traj_path.string());
+      traj_id = r.run_id();
+      traj_yaml = r.scenario_yaml();
+      traj_n = r.particles();
+    } catch (const Error& e) {
+      throw Error(fmt::format(
+          "--resume: the trajectory the checkpoint continues cannot be read: {}", e.what()));
+    }
+    if (traj_id != c.run_id)
+      throw Error(fmt::format(
+          "--resume: {} and {} are not of the same run (run id {} and {}): one of them was "
+          "replaced; --overwrite starts the run afresh",
+          traj_path.string(), ckpt_path.string(), traj_id.empty() ? "none" : traj_id,
+          c.run_id.empty() ? "none" : c.run_id));
+    const YAML::Node saved = load_yaml(c.scenario_yaml, ckpt_path.string());
+    if (const auto d = first_difference(saved, load_yaml(traj_yaml, traj_path.string()), "",
+                                        "absent in the trajectory");
+        !d.empty())
+      throw Error(fmt::format(
+          "--resume: the scenario stored in {} differs from the one in {}, at {}: they are not of "
+          "the same run; --overwrite starts the run afresh",
+          traj_path.string(), ckpt_path.string(), d));
+    if (const auto d = first_difference(saved, sc.resolved, ""); !d.empty())
+      throw Error(fmt::format(
+          "--resume: the scenario differs from the one {} was written with, at {}; only run.t_end, "
+          "run.checkpoint_every, run.trajectory_every and the analysis section may change",
+          ckpt_path.string(), d));
+    if (traj_n != c.state.size())
+      throw Error(fmt::format("--resume: {} holds {} particles, {} {}", traj_path.string(), traj_n,
+                              ckpt_path.string(), c.state.size()));
+    run_id = c.run_id;
+  } else {
+    refuse_to_replace(dir, opt.overwrite);
+    run_id = new_run_id();
+  }
   LogScope log((dir / "run.log").string(), opt.resume);
   SignalScope signals(opt.handle_signals);
 
@@ -506,13 +716,7 @@ RunResult run_scenario(const Scenario& sc, const RunOptions& opt) {
   std::unique_ptr<TrajectoryWriter> writer;
 
   if (opt.resume) {
-    Checkpoint c = read_checkpoint(ckpt_path.string());
-    const YAML::Node saved = YAML::Load(c.scenario_yaml);
-    if (const auto d = first_difference(saved, sc.resolved, ""); !d.empty())
-      throw Error(fmt::format(
-          "--resume: the scenario differs from the one {} was written with, at {}; only run.t_end, "
-          "run.checkpoint_every, run.trajectory_every and the analysis section may change",
-          ckpt_path.string(), d));
+    Checkpoint& c = *restored;
     if (c.threads != threads)
       spdlog::warn(
           "the checkpoint was written with {} threads, this run has {}: it continues exactly only "
@@ -523,6 +727,14 @@ RunResult run_scenario(const Scenario& sc, const RunOptions& opt) {
           fmt::format("--resume: the checkpoint holds {} samples, beyond run.t_end = {:g} s "
                       "({} samples)",
                       c.samples, static_cast<double>(sc.run["t_end"]), n_samples + 1));
+    if (const double t_end = sc.run["t_end"]; c.state.t > t_end + time_tolerance(sc))
+      throw Error(
+          fmt::format("--resume: the checkpoint is at t = {:.9g} s, beyond run.t_end = "
+                      "{:.9g} s",
+                      c.state.t, t_end));
+    if (const auto why = state_problem(*scene, c.state, sc.medium.R_p); !why.empty())
+      throw Error(fmt::format("--resume: the checkpoint {} holds a state no run can be in: {}",
+                              ckpt_path.string(), why));
     scene->state = c.state;
     scene->restore_contacts(std::move(c.contacts), std::move(c.history));
     integrator->restore_state(c.integrator_state, c.steps);
@@ -535,26 +747,34 @@ RunResult run_scenario(const Scenario& sc, const RunOptions& opt) {
     spdlog::info("{}: resuming at t = {:.6g} s (sample {} of {}) from {}", sc.name, c.state.t,
                  c.samples, n_samples + 1, ckpt_path.string());
   } else {
+    // What an earlier run left here goes before the new trajectory is made:
+    // never a new trajectory beside an old checkpoint.
+    for (const auto& f : {ckpt_path, summary_path}) {
+      std::error_code ec;
+      fs::remove(f, ec);
+      if (ec)
+        throw Error(
+            fmt::format("{}: cannot remove it to start afresh: {}", f.string(), ec.message()));
+    }
     TrajectoryHeader h;
     h.particles = scene->state.size();
     h.periodic_x = scene->domain().periodic_x();
     h.Lx = scene->domain().Lx();
     h.Ly = h.periodic_x && h.Lx > 0 ? scene->domain().area() / h.Lx : 0;
     h.scenario_yaml = scenario_yaml;
+    h.run_id = run_id;
     if (const char* u = std::getenv("USER"); u && *u)
       h.author = u;
     else if (const passwd* pw = ::getpwuid(::getuid()); pw && pw->pw_name)
       h.author = pw->pw_name;
     writer = std::make_unique<TrajectoryWriter>(traj_path.string(), h);
-    std::error_code ec;
-    fs::remove(ckpt_path, ec);  // a checkpoint of an earlier run here no longer applies
-    fs::remove(summary_path, ec);
   }
   const std::size_t n = scene->state.size();
   const AnalysisSetup analysis = analysis_setup(sc, *scene, n, std::nullopt);
   spdlog::info("{}: {} particles, integrator {}, to t = {:g} s in {} samples; output in {}",
                sc.name, n, sc.integrator_kind, static_cast<double>(sc.run["t_end"]), n_samples,
                dir.string());
+  log.file().info("run id {}", run_id.empty() ? "none (files of an earlier version)" : run_id);
 
   auto steps = [&] { return steps_base + integrator->steps(); };
   auto rhs = [&] { return rhs_base + scene->rhs_evaluations(); };
@@ -565,6 +785,7 @@ RunResult run_scenario(const Scenario& sc, const RunOptions& opt) {
   };
   auto checkpoint = [&](std::size_t samples) {
     Checkpoint c;
+    c.run_id = run_id;
     c.scenario_yaml = scenario_yaml;
     c.integrator_kind = sc.integrator_kind;
     c.threads = threads;
@@ -601,6 +822,11 @@ RunResult run_scenario(const Scenario& sc, const RunOptions& opt) {
                                 kept()));
       }
     }
+    if (const auto why = escape_problem(sc, *scene, scene->state); !why.empty()) {
+      progress.interrupt();
+      writer->close();
+      throw Error(fmt::format("the run stops before sample {}: {}; {}", k, why, kept()));
+    }
     const auto output_start = std::chrono::steady_clock::now();
     const ClusterStats stats =
         find_aggregates(scene->state.x, scene->state.y, analysis.bonds, &labels);
@@ -613,12 +839,13 @@ RunResult run_scenario(const Scenario& sc, const RunOptions& opt) {
       writer->commit();
     } catch (const Error& e) {
       progress.interrupt();
+      std::error_code ec;
       const std::string msg = fmt::format(
           "writing sample {} (t = {:.6g} s) failed, the run stops: {}; {}{}", k, t, e.what(),
           kept(),
-          fs::exists(ckpt_path) ? "; --resume continues from the last checkpoint once the "
-                                  "problem is fixed"
-                                : "");
+          fs::exists(ckpt_path, ec) ? "; --resume continues from the last checkpoint once the "
+                                      "problem is fixed"
+                                    : "");
       writer->close();
       throw Error(msg);
     }
@@ -651,6 +878,10 @@ RunResult run_scenario(const Scenario& sc, const RunOptions& opt) {
   writer->close();
 
   const State& s = scene->state;
+  const double t_end = sc.run["t_end"];
+  if (!stopped && !(std::abs(s.t - t_end) <= time_tolerance(sc)))
+    throw Error(fmt::format("the run ended at t = {:.9g} s, not at run.t_end = {:.9g} s; {}", s.t,
+                            t_end, kept()));
   const double wall_s = wall();
   SummaryBuilder b;
   b.add("scenario", std::string(sc.name), "-");
@@ -685,8 +916,8 @@ RunResult run_scenario(const Scenario& sc, const RunOptions& opt) {
   {
     const std::string tmp = summary_path.string() + ".tmp";
     std::ofstream out(tmp);
-    out << "# coagulum " << COAGULUM_VERSION << ": results of " << sc.name << "\n"
-        << summary_yaml(r.summary);
+    // The scenario's name is in the `scenario` entry, emitted as YAML.
+    out << "# coagulum " << COAGULUM_VERSION << ": results of a run\n" << summary_yaml(r.summary);
     out.close();
     std::error_code ec;
     if (!out || (fs::rename(tmp, summary_path, ec), ec))
@@ -697,6 +928,17 @@ RunResult run_scenario(const Scenario& sc, const RunOptions& opt) {
                   steps(), wall_s);
   log.file().info("summary:\n{}", summary_text(r.summary));
   return r;
+}
+
+}  // namespace
+
+RunResult run_scenario(const Scenario& sc, const RunOptions& opt) {
+  try {
+    return run_in(sc, opt);
+  } catch (const fs::filesystem_error& e) {
+    // The output directory's paths: the path and the reason, not a crash.
+    throw Error(fmt::format("{}: {}", e.path1().string(), e.code().message()));
+  }
 }
 
 // ---------------------------------------------------------------- analyze

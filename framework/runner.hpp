@@ -32,9 +32,10 @@ std::string summary_yaml(const Summary& s);
 std::string summary_text(const Summary& s);
 
 struct RunOptions {
-  std::string out_dir;   // empty: out/<scenario name>
-  bool resume = false;   // continue from DIR/checkpoint.h5
-  bool progress = true;  // a progress bar when stderr is a terminal, else a log line every ~10 %
+  std::string out_dir;     // empty: out/<scenario name>
+  bool resume = false;     // continue from DIR/checkpoint.h5
+  bool overwrite = false;  // replace what an earlier run left in DIR (else refused)
+  bool progress = true;    // a progress bar when stderr is a terminal, else a log line every ~10 %
   bool handle_signals = true;  // SIGINT/SIGTERM: stop after the current sample with a checkpoint
   // Called after sample k is on disk (and its checkpoint, when one was due).
   std::function<void(std::size_t k)> after_sample;
@@ -50,6 +51,7 @@ struct RunResult {
 std::string duration_text(double seconds);
 
 // Throws Error with a message naming what failed and what was kept on disk.
+// DIR is locked for the run: a second run into it is refused.
 RunResult run_scenario(const Scenario& sc, const RunOptions& opt = {});
 
 // Aggregates and kinetics recomputed from the frames of a saved trajectory,

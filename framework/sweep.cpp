@@ -696,6 +696,7 @@ SweepRecord Sweep::execute(std::size_t i) const {
     o.out_dir = dir.string();
     o.progress = opt_.progress;
     o.resume = fs::exists(dir / "checkpoint.h5");
+    o.overwrite = !o.resume;  // the scan decided this run is to be done again
     RunResult res;
     try {
       res = run_scenario(sc, o);
@@ -705,6 +706,7 @@ SweepRecord Sweep::execute(std::size_t i) const {
                  e.what());
       fs::remove(dir / "checkpoint.h5", ec);
       o.resume = false;
+      o.overwrite = true;
       res = run_scenario(sc, o);
     }
     if (!res.complete) {

@@ -245,9 +245,11 @@ TEST_CASE("--resume refuses a changed scenario and a missing checkpoint") {
   CHECK_THROWS_WITH_AS(run_scenario(tiny(), options(dir.sub("a"))),
                        doctest::Contains("holds an unfinished run"), Error);
   // The refused attempts left the run resumable; once finished, a fresh run
-  // may replace it.
+  // replaces it when told to.
   CHECK(run_scenario(tiny(), options(dir.sub("a"), true)).complete);
-  CHECK(run_scenario(tiny(), options(dir.sub("a"))).complete);
+  RunOptions replace = options(dir.sub("a"));
+  replace.overwrite = true;
+  CHECK(run_scenario(tiny(), replace).complete);
 }
 
 TEST_CASE("an output directory that cannot be written stops the run before it starts") {
