@@ -408,8 +408,8 @@ class DirLock {
         ::close(fd_);
         const std::string pid = got > 0 ? std::string(buf, static_cast<std::size_t>(got)) : "";
         throw Error(fmt::format(
-            "the output directory {} is in use by another run{} (it holds the lock {}): wait "
-            "for that run to end, or choose another --out",
+            "the output directory {} is in use by another run{} ({} is locked): wait for that "
+            "run to end, or choose another --out",
             dir.string(), pid.empty() ? "" : fmt::format(" of process {}", pid), path.string()));
       }
       // A file system without locks: the run goes on unguarded.
