@@ -46,23 +46,26 @@ BondGraph bond_graph(const Eigen::ArrayXd& x, const Eigen::ArrayXd& y, const Bon
   const double y_lo = y.minCoeff(), height = y.maxCoeff() - y_lo;
 
   // Keep the grid O(N) however sparse the particles are: widen the cells until
-  // there are at most ~2 per particle.
-  const double max_cells = 2.0 * static_cast<double>(n) + 16;
+  // there are at most ~2 per particle (and cell ids fit 32 bits).
+  const double max_cells = std::min(2.0 * static_cast<double>(n) + 16, 4294967295.0);
   double w = r_c;
   auto count_x = [&](double cw) { return std::max(1.0, std::floor(width / cw)); };
   auto count_y = [&](double cw) { return std::max(1.0, std::floor(height / cw)); };
   while (count_x(w) * count_y(w) > max_cells) w *= 1.5;
-  int nx = static_cast<int>(count_x(w));
-  const int ny = static_cast<int>(count_y(w));
+  auto nx = static_cast<std::size_t>(count_x(w));
+  const auto ny = static_cast<std::size_t>(count_y(w));
   if (g.periodic_x && nx < 3) nx = 1;  // the stencil would visit a cell twice
-  const double wx = g.periodic_x ? Lx / nx : std::max(width / nx, w);
-  const double wy = std::max(height / ny, w);
+  const double wx =
+      g.periodic_x ? Lx / static_cast<double>(nx) : std::max(width / static_cast<double>(nx), w);
+  const double wy = std::max(height / static_cast<double>(ny), w);
 
   std::vector<std::uint32_t> cell(n);
-  std::vector<std::size_t> head(static_cast<std::size_t>(nx) * ny + 1, 0);
+  std::vector<std::size_t> head(nx * ny + 1, 0);
   for (std::size_t i = 0; i < n; ++i) {
-    const int ix = std::clamp(static_cast<int>((cx[i] - x_lo) / wx), 0, nx - 1);
-    const int iy = std::clamp(static_cast<int>((y[i] - y_lo) / wy), 0, ny - 1);
+    const auto ix = static_cast<std::size_t>(
+        std::clamp(std::floor((cx[i] - x_lo) / wx), 0.0, static_cast<double>(nx - 1)));
+    const auto iy = static_cast<std::size_t>(
+        std::clamp(std::floor((y[i] - y_lo) / wy), 0.0, static_cast<double>(ny - 1)));
     cell[i] = static_cast<std::uint32_t>(iy * nx + ix);
     ++head[cell[i] + 1];
   }
@@ -80,19 +83,20 @@ BondGraph bond_graph(const Eigen::ArrayXd& x, const Eigen::ArrayXd& y, const Bon
 
   bg.edges.reserve(4 * n);
   const int x_span = nx == 1 ? 0 : 1;
-  for (int iy = 0; iy < ny; ++iy)
-    for (int ix = 0; ix < nx; ++ix) {
-      const std::size_t c0 = static_cast<std::size_t>(iy) * nx + ix;
+  const auto mx = static_cast<long long>(nx), my = static_cast<long long>(ny);
+  for (long long iy = 0; iy < my; ++iy)
+    for (long long ix = 0; ix < mx; ++ix) {
+      const auto c0 = static_cast<std::size_t>(iy * mx + ix);
       for (int dy = -1; dy <= 1; ++dy) {
-        const int jy = iy + dy;
-        if (jy < 0 || jy >= ny) continue;
+        const long long jy = iy + dy;
+        if (jy < 0 || jy >= my) continue;
         for (int dx = -x_span; dx <= x_span; ++dx) {
-          int jx = ix + dx;
+          long long jx = ix + dx;
           if (g.periodic_x)
-            jx = (jx + nx) % nx;
-          else if (jx < 0 || jx >= nx)
+            jx = (jx + mx) % mx;
+          else if (jx < 0 || jx >= mx)
             continue;
-          const std::size_t c1 = static_cast<std::size_t>(jy) * nx + jx;
+          const auto c1 = static_cast<std::size_t>(jy * mx + jx);
           for (std::size_t v = head[c0]; v < head[c0 + 1]; ++v)
             for (std::size_t u = std::max(head[c1], v + 1); u < head[c1 + 1]; ++u) {
               double ddx = sx[u] - sx[v];

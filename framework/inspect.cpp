@@ -2,6 +2,8 @@
 
 #include <fmt/format.h>
 
+#include <cmath>
+
 #include "framework/error.hpp"
 #include "framework/scene.hpp"
 
@@ -44,14 +46,22 @@ std::vector<std::pair<std::string, std::string>> barrier_report(const Scene& sce
   return r;
 }
 
-std::string force_curve_table(const Scene& scene, double h_min, double h_max, int n) {
-  if (n < 2) throw Error("force-curve: --n must be at least 2");
-  if (!(h_max > h_min)) throw Error("force-curve: --h-max must exceed --h-min");
+std::string force_curve_table(const Scene& scene, double h_min, double h_max, long long n) {
+  if (n < 2) throw Error(fmt::format("force-curve: --n {}: must be at least 2", n));
+  if (n > kMaxForceCurvePoints)
+    throw Error(fmt::format("force-curve: --n {}: more than the {} points a table may have", n,
+                            kMaxForceCurvePoints));
+  if (!std::isfinite(h_min))
+    throw Error(fmt::format("force-curve: --h-min {}: must be finite", h_min));
+  if (!std::isfinite(h_max))
+    throw Error(fmt::format("force-curve: --h-max {}: must be finite", h_max));
+  if (!(h_max > h_min))
+    throw Error(fmt::format("force-curve: --h-max {:g} must exceed --h-min {:g}", h_max, h_min));
   if (!scene.has_pair_terms()) throw Error("force-curve: the scene lists no pair interaction");
   if (h_min <= -2 * scene.medium().R_p) throw Error("force-curve: --h-min must exceed -2 R_p");
   std::string out = "h\tU\tF\n";
-  for (int k = 0; k < n; ++k) {
-    const double h = h_min + (h_max - h_min) * k / (n - 1);
+  for (long long k = 0; k < n; ++k) {
+    const double h = h_min + (h_max - h_min) * static_cast<double>(k) / static_cast<double>(n - 1);
     out += fmt::format("{:.17g}\t{:.17g}\t{:.17g}\n", h, scene.profile().energy(h),
                        scene.profile().force(h));
   }

@@ -24,6 +24,9 @@ using namespace coagulum;
 
 namespace {
 
+// Exit status of a command line the program cannot parse (EX_USAGE).
+constexpr int kUsageError = 64;
+
 Scenario load(const std::string& file, const std::vector<std::string>& sets) {
   if (file.empty())
     return parse_scenario(builtin_scenario_text(), "<built-in two_particles>", sets);
@@ -105,7 +108,7 @@ int main(int argc, char** argv) {
       app.add_subcommand("force-curve", "tabulate h U F of the pair normal interaction");
   add_common(c_curve, false);
   double h_min = -4e-9, h_max = 10e-9;
-  int n = 1000;
+  long long n = 1000;
   c_curve->add_option("--h-min", h_min, "smallest separation (m)");
   c_curve->add_option("--h-max", h_max, "largest separation (m)");
   c_curve->add_option("--n", n, "number of points");
@@ -148,7 +151,8 @@ int main(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    return app.exit(e);
+    // --help and --version end here too, with 0.
+    return app.exit(e) == 0 ? 0 : kUsageError;
   }
   spdlog::set_level(quiet     ? spdlog::level::err
                     : verbose ? spdlog::level::debug

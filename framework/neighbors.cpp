@@ -1,7 +1,11 @@
 #include "framework/neighbors.hpp"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cmath>
+
+#include "framework/error.hpp"
 
 namespace coagulum {
 
@@ -57,43 +61,80 @@ void NeighborList::build(const State& s) {
     width = Lx_;
   }
   const double y_lo = s.y.minCoeff(), height = s.y.maxCoeff() - y_lo;
-  int nx = std::max(1, static_cast<int>(width / r_list));
-  const int ny = std::max(1, static_cast<int>(height / r_list));
+  if (!s.x.isFinite().all() || !s.y.isFinite().all() || !std::isfinite(width) ||
+      !std::isfinite(height))
+    throw Error(
+        fmt::format("the neighbour search at t = {:.6e} s met particle positions that are "
+                    "not finite or not finitely far apart: the integration has become "
+                    "unstable (use a smaller dt or tighter tolerances)",
+                    s.t));
+  // Cells no smaller than r_list and, however sparse the particles, not many
+  // more than the particles: widened, they hold no more on average than at the
+  // densest packing.
+  const double max_cells = 16.0 * static_cast<double>(n) + 4096;
+  const double w = std::max({r_list, std::sqrt(width) * std::sqrt(height / max_cells),
+                             width / max_cells, height / max_cells});
+  auto nx = static_cast<std::size_t>(std::max(1.0, std::floor(width / w)));
+  const auto ny = static_cast<std::size_t>(std::max(1.0, std::floor(height / w)));
   if (periodic_ && nx < 3) nx = 1;  // a stencil would see the same cell twice
-  const double wx = periodic_ ? Lx_ / nx : std::max(width / nx, r_list);
-  const double wy = std::max(height / ny, r_list);
+  const double wx =
+      periodic_ ? Lx_ / static_cast<double>(nx) : std::max(width / static_cast<double>(nx), w);
+  const double wy = std::max(height / static_cast<double>(ny), w);
 
-  std::vector<int> cell(n);
-  std::vector<std::size_t> head(static_cast<std::size_t>(nx * ny) + 1, 0);
+  std::vector<std::size_t> cell(n);
+  std::vector<std::size_t> head(nx * ny + 1, 0);
   for (std::size_t i = 0; i < n; ++i) {
-    const int ix = std::clamp(static_cast<int>((cx[i] - x_lo) / wx), 0, nx - 1);
-    const int iy = std::clamp(static_cast<int>((s.y[i] - y_lo) / wy), 0, ny - 1);
+    const auto ix = static_cast<std::size_t>(
+        std::clamp(std::floor((cx[i] - x_lo) / wx), 0.0, static_cast<double>(nx - 1)));
+    const auto iy = static_cast<std::size_t>(
+        std::clamp(std::floor((s.y[i] - y_lo) / wy), 0.0, static_cast<double>(ny - 1)));
     cell[i] = iy * nx + ix;
-    ++head[static_cast<std::size_t>(cell[i]) + 1];
+    ++head[cell[i] + 1];
+  }
+  if (w > r_list) {
+    // Widened cells are crowded only when a few particles lie far from the
+    // rest: the pairs to compare then grow as N^2.
+    double candidates = 0;
+    for (std::size_t iy = 0; iy < ny; ++iy)
+      for (std::size_t ix = 0; ix < nx; ++ix) {
+        const double here = static_cast<double>(head[iy * nx + ix + 1]);
+        if (here == 0) continue;
+        double around = 0;
+        for (std::size_t jy = iy > 0 ? iy - 1 : 0; jy <= std::min(ny - 1, iy + 1); ++jy)
+          for (std::size_t jx = ix > 0 ? ix - 1 : 0; jx <= std::min(nx - 1, ix + 1); ++jx)
+            around += static_cast<double>(head[jy * nx + jx + 1]);
+        candidates += here * around;
+      }
+    if (candidates > 1024.0 * static_cast<double>(n) + 1048576)
+      throw Error(fmt::format(
+          "the neighbour search at t = {:.6e} s: the {} particles spread over {:.3g} m x {:.3g} m "
+          "while most of them lie close together ({:.3g} pairs to compare); particles that fly "
+          "off that far mean the integration has become unstable (use a smaller dt or tighter "
+          "tolerances)",
+          s.t, n, width, height, 0.5 * candidates));
   }
   for (std::size_t c = 1; c < head.size(); ++c) head[c] += head[c - 1];
   std::vector<std::uint32_t> sorted(n);
   {
     std::vector<std::size_t> fill(head.begin(), head.end() - 1);
-    for (std::size_t i = 0; i < n; ++i)
-      sorted[fill[static_cast<std::size_t>(cell[i])]++] = static_cast<std::uint32_t>(i);
+    for (std::size_t i = 0; i < n; ++i) sorted[fill[cell[i]]++] = static_cast<std::uint32_t>(i);
   }
 
   std::vector<std::uint32_t> row;
   for (std::size_t i = 0; i < n; ++i) {
     row.clear();
-    const int ix = cell[i] % nx, iy = cell[i] / nx;
+    const std::size_t ix = cell[i] % nx, iy = cell[i] / nx;
     for (int dy = -1; dy <= 1; ++dy) {
-      const int jy = iy + dy;
-      if (jy < 0 || jy >= ny) continue;
+      if ((dy < 0 && iy == 0) || (dy > 0 && iy + 1 >= ny)) continue;
+      const std::size_t jy = iy + dy;
       const int x_span = nx == 1 ? 0 : 1;
       for (int dx = -x_span; dx <= x_span; ++dx) {
-        int jx = ix + dx;
+        std::size_t jx = ix + dx;
         if (periodic_)
-          jx = (jx % nx + nx) % nx;
-        else if (jx < 0 || jx >= nx)
+          jx = (ix + nx + dx) % nx;
+        else if ((dx < 0 && ix == 0) || (dx > 0 && ix + 1 >= nx))
           continue;
-        const std::size_t c = static_cast<std::size_t>(jy * nx + jx);
+        const std::size_t c = jy * nx + jx;
         for (std::size_t q = head[c]; q < head[c + 1]; ++q) {
           const std::uint32_t j = sorted[q];
           if (j <= i) continue;

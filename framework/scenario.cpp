@@ -10,7 +10,6 @@
 #include <map>
 #include <optional>
 #include <set>
-#include <sstream>
 
 #include "framework/domain.hpp"
 #include "framework/error.hpp"
@@ -81,6 +80,13 @@ Schema numerics_schema() {
 }
 
 namespace {
+
+// Every sample is kept in memory for the kinetic analysis (tens of bytes each)
+// and is a row of the trajectory's observables.
+constexpr double kMaxSamples = 1e8;
+// A run of more steps would not end in weeks even for two particles, and its
+// step times t0 + k dt would be rounded by more than 2e-4 dt.
+constexpr double kMaxSteps = 1e12;
 
 // Where to report a problem with map[key]: the value, or the key when the value
 // is empty (the mark of an empty value lies after the key, often on the next line).
@@ -289,10 +295,12 @@ void apply_override(YAML::Node& root, const std::string& o) {
     throw Error(fmt::format("--set {}: the value is not valid YAML: {}", o, e.msg));
   }
   std::vector<std::string> keys;
-  std::stringstream ss(path);
-  for (std::string k; std::getline(ss, k, '.');) {
-    if (k.empty()) throw Error(fmt::format("--set {}: empty key in '{}'", o, path));
-    keys.push_back(k);
+  for (std::size_t begin = 0;;) {
+    const std::size_t dot = path.find('.', begin);
+    keys.push_back(path.substr(begin, dot == std::string::npos ? dot : dot - begin));
+    if (keys.back().empty()) throw Error(fmt::format("--set {}: empty key in '{}'", o, path));
+    if (dot == std::string::npos) break;
+    begin = dot + 1;
   }
   YAML::Node cur;
   cur.reset(root);
@@ -345,15 +353,26 @@ run:      { t_end: 1.0e-6, sample_dt: 1e-8 }
 )";
 }
 
-Scenario load_scenario(const std::string& path, const std::vector<std::string>& overrides) {
+std::string read_input_file(const std::string& path, const std::string& what) {
   std::error_code ec;
   if (std::filesystem::is_directory(path, ec))
-    throw Error(fmt::format("{}: is a directory, not a scenario file", path));
-  std::ifstream in(path);
-  if (!in) throw Error(fmt::format("{}: cannot open the scenario file", path));
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return parse_scenario(ss.str(), path, overrides);
+    throw Error(fmt::format("{}: is a directory, not a {} file", path, what));
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw Error(fmt::format("{}: cannot open the {} file", path, what));
+  std::string text;
+  char buf[65536];
+  while (text.size() <= kMaxInputFileBytes && in.read(buf, sizeof buf))
+    text.append(buf, sizeof buf);
+  if (in.bad()) throw Error(fmt::format("{}: cannot read the {} file", path, what));
+  if (text.size() <= kMaxInputFileBytes) text.append(buf, static_cast<std::size_t>(in.gcount()));
+  if (text.size() > kMaxInputFileBytes)
+    throw Error(fmt::format("{}: the {} file is larger than {} MiB, the most a {} file may hold",
+                            path, what, kMaxInputFileBytes >> 20, what));
+  return text;
+}
+
+Scenario load_scenario(const std::string& path, const std::vector<std::string>& overrides) {
+  return parse_scenario(read_input_file(path, "scenario"), path, overrides);
 }
 
 Scenario parse_scenario(const std::string& text, const std::string& source,
@@ -535,6 +554,36 @@ Scenario parse_scenario(const std::string& text, const std::string& source,
 
   res["run"] = YAML::Node(YAML::NodeType::Map);
   sc.run = v.section(root["run"], "run", run_schema(), res["run"]);
+  const YAML::Node run_node = root["run"];
+  auto run_key = [&](const char* key) {
+    return run_node.IsMap() ? static_cast<const YAML::Node&>(run_node)[key] : YAML::Node();
+  };
+  if (sc.run.has("t_end") && sc.run.has("sample_dt")) {
+    const double t_end = sc.run["t_end"], dt = sc.run["sample_dt"];
+    const double samples = t_end / dt;
+    if (dt > t_end)
+      v.error(run_key("sample_dt"), "run.sample_dt",
+              fmt::format("{:g} s exceeds run.t_end = {:g} s: the run would take no sample", dt,
+                          t_end));
+    else if (!(samples <= kMaxSamples))
+      v.error(run_key("sample_dt"), "run.sample_dt",
+              fmt::format("run.t_end / run.sample_dt = {:g} / {:g} = {:.3g} samples, more than the "
+                          "{:g} a run may take (every sample is kept for the analysis)",
+                          t_end, dt, samples, kMaxSamples));
+  }
+  // A fixed step (dt), or the largest step of an adaptive one (dt_max), sets
+  // the fewest steps the run takes.
+  if (sc.run.has("t_end"))
+    for (const char* key : {"dt", "dt_max"})
+      if (sc.integrator.has(key) && !(sc.run["t_end"] / sc.integrator[key] <= kMaxSteps)) {
+        const YAML::Node it = root["integrator"];
+        v.error(it.IsMap() ? static_cast<const YAML::Node&>(it)[key] : YAML::Node(),
+                fmt::format("integrator.{}", key),
+                fmt::format("run.t_end / integrator.{} = {:g} / {:g} = {:.3g} steps, more than the "
+                            "{:g} a run may take (it would not end in weeks)",
+                            key, sc.run["t_end"], sc.integrator[key],
+                            sc.run["t_end"] / sc.integrator[key], kMaxSteps));
+      }
 
   res["analysis"] = YAML::Node(YAML::NodeType::Map);
   sc.analysis = v.section(root["analysis"], "analysis", analysis_schema(), res["analysis"]);

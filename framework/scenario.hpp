@@ -1,6 +1,7 @@
 #pragma once
 #include <yaml-cpp/yaml.h>
 
+#include <cstddef>
 #include <cstdint>
 #include <string>
 #include <utility>
@@ -40,6 +41,15 @@ struct Scenario {
 Scenario load_scenario(const std::string& path, const std::vector<std::string>& overrides = {});
 Scenario parse_scenario(const std::string& text, const std::string& source,
                         const std::vector<std::string>& overrides = {});
+
+// The most bytes a scenario or sweep file may hold (4 MiB): such files are a
+// few kilobytes, and the YAML tree of a larger one takes hundreds of times its
+// size in memory.
+inline constexpr std::size_t kMaxInputFileBytes = std::size_t{4} << 20;
+
+// The text of a scenario or sweep file (`what` names it in messages), at most
+// kMaxInputFileBytes; reads no further, so an endless stream (/dev/zero) ends.
+std::string read_input_file(const std::string& path, const std::string& what);
 
 // The default scenario built into the program (scenarios/two_particles.yaml).
 const char* builtin_scenario_text();

@@ -26,6 +26,34 @@ namespace {
 
 const char* kRecordFile = "sweep-run.yaml";
 
+// Every run is a simulation, and the plan, the records and results.csv (rewritten
+// after every run) grow with the number of runs.
+constexpr double kMaxRuns = 100000;
+// The longest name of a directory entry on the usual file systems.
+constexpr std::size_t kMaxNameBytes = 255;
+
+// Why `name` cannot be one directory name, or nothing.
+std::optional<std::string> bad_dir_name(const std::string& name) {
+  if (name.empty()) return "an empty name";
+  if (name == "." || name == "..") return fmt::format("'{}' names no directory of its own", name);
+  if (name.size() > kMaxNameBytes)
+    return fmt::format("{} bytes, more than the {} a directory name may have", name.size(),
+                       kMaxNameBytes);
+  for (const char c : name)
+    if (c == '/' || std::iscntrl(static_cast<unsigned char>(c)))
+      return fmt::format("'{}' holds a '/' or a control character", name);
+  return std::nullopt;
+}
+
+// Whether p exists; an error other than its absence (no permission, a name
+// too long) is an Error naming it.
+bool present(const fs::path& p) {
+  std::error_code ec;
+  const bool there = fs::exists(p, ec);
+  if (ec) throw Error(fmt::format("{}: cannot access: {}", p.string(), ec.message()));
+  return there;
+}
+
 std::string node_type(const YAML::Node& n) {
   switch (n.Type()) {
     case YAML::NodeType::Null: return "nothing";
@@ -63,6 +91,26 @@ class SweepValidator {
   }
   const std::vector<std::string>& errors() const { return errors_; }
 
+  // Every mapping of the tree: a key given twice is an error, as in a scenario.
+  void unique_keys(const YAML::Node& n, const std::string& path) {
+    if (n.IsSequence())
+      for (std::size_t j = 0; j < n.size(); ++j) unique_keys(n[j], fmt::format("{}[{}]", path, j));
+    if (!n.IsMap()) return;
+    std::map<std::string, YAML::Mark> seen;
+    for (const auto& kv : n) {
+      const std::string k = kv.first.IsScalar() ? kv.first.Scalar() : "?";
+      const std::string kp = path.empty() ? k : path + "." + k;
+      if (const auto [it, fresh] = seen.emplace(k, kv.first.Mark()); !fresh) {
+        error(kv.first, kp,
+              it->second.is_null() ? fmt::format("duplicate key '{}'", k)
+                                   : fmt::format("duplicate key '{}' (first given at line {})", k,
+                                                 it->second.line + 1));
+        continue;
+      }
+      unique_keys(kv.second, kp);
+    }
+  }
+
   // A scenario key path: names joined by dots.
   bool key_path(const YAML::Node& k, const std::string& path) {
     if (!k.IsScalar()) {
@@ -89,14 +137,9 @@ class SweepValidator {
     std::vector<std::pair<std::string, std::string>> out;
     if (!n.IsDefined() || n.IsNull()) return out;
     if (n.IsMap()) {
-      std::set<std::string> seen;
       for (const auto& kv : n) {
         if (!key_path(kv.first, path)) continue;
         const std::string k = kv.first.Scalar();
-        if (!seen.insert(k).second) {
-          error(kv.first, path + "." + k, fmt::format("duplicate key '{}'", k));
-          continue;
-        }
         if (!kv.second.IsDefined() || kv.second.IsNull()) {
           error(kv.first, path + "." + k, "expected a value, got nothing");
           continue;
@@ -213,14 +256,7 @@ std::string SweepPlan::value(std::size_t i, std::size_t k) const {
 }
 
 SweepPlan load_sweep(const std::string& path, const std::vector<std::string>& extra_sets) {
-  std::error_code ec;
-  if (fs::is_directory(path, ec))
-    throw Error(fmt::format("{}: is a directory, not a sweep file", path));
-  std::ifstream in(path);
-  if (!in) throw Error(fmt::format("{}: cannot open the sweep file", path));
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return parse_sweep(ss.str(), path, extra_sets);
+  return parse_sweep(read_input_file(path, "sweep"), path, extra_sets);
 }
 
 SweepPlan parse_sweep(const std::string& text, const std::string& source,
@@ -236,6 +272,7 @@ SweepPlan parse_sweep(const std::string& text, const std::string& source,
     throw Error(fmt::format("{}: expected a mapping (sweep, scenario, set, seeds, points), got {}",
                             source, node_type(root)));
   SweepValidator v(source);
+  v.unique_keys(root, "");
   SweepPlan plan;
   plan.source = source;
   const std::set<std::string> known = {"sweep", "scenario", "set", "seeds", "points"};
@@ -253,8 +290,16 @@ SweepPlan parse_sweep(const std::string& text, const std::string& source,
       v.error(
           n, "sweep",
           fmt::format("expected a name of letters, digits, '.', '_', '-', got {}", node_type(n)));
+    else if (const auto why = bad_dir_name(n.Scalar()))
+      v.error(n, "sweep",
+              fmt::format("the name is a directory's name under out/sweeps/: {}", *why));
     else
       plan.name = n.Scalar();
+  } else if (const auto why = bad_dir_name(plan.name)) {
+    v.error(root, "sweep",
+            fmt::format("the name (the file's stem) is a directory's name under out/sweeps/: {}; "
+                        "give `sweep:`",
+                        *why));
   }
   const YAML::Node scen = root["scenario"];
   if (!scen.IsDefined())
@@ -273,9 +318,11 @@ SweepPlan parse_sweep(const std::string& text, const std::string& source,
 
   // Blocks of points.
   std::vector<std::vector<std::pair<std::string, std::string>>> points;
+  std::vector<std::string> origins;  // where each point is given
   const YAML::Node blocks = root["points"];
   if (!blocks.IsDefined() || blocks.IsNull()) {
     points.emplace_back();  // the base scenario alone
+    origins.emplace_back("points");
   } else if (!blocks.IsSequence() || blocks.size() == 0) {
     v.error(blocks, "points",
             fmt::format("expected a list of blocks (each a `grid:` or a `list:`), got {}",
@@ -328,6 +375,17 @@ SweepPlan parse_sweep(const std::string& text, const std::string& source,
             ok = false;
             continue;
           }
+          const double count =
+              static_cast<double>(points.size()) +
+              static_cast<double>(combos.size()) * static_cast<double>(vals.size());
+          if (count > kMaxRuns) {
+            v.error(kv.first, gp + "." + k,
+                    fmt::format("the points so far make {:g} points, more than the {:g} runs a "
+                                "sweep may have",
+                                count, kMaxRuns));
+            ok = false;
+            break;
+          }
           std::vector<std::vector<std::pair<std::string, std::string>>> next;
           for (const auto& c : combos)
             for (const auto& x : vals) {
@@ -356,6 +414,7 @@ SweepPlan parse_sweep(const std::string& text, const std::string& source,
           combos.push_back(v.sets(list[j], lp));
         }
       }
+      const std::string origin = grid.IsDefined() ? bp + ".grid" : bp + ".list";
       for (auto& c : combos) {
         std::vector<std::pair<std::string, std::string>> o = block_sets;
         for (auto& kvp : c) {
@@ -366,6 +425,7 @@ SweepPlan parse_sweep(const std::string& text, const std::string& source,
             o.push_back(kvp);
         }
         points.push_back(std::move(o));
+        origins.push_back(origin);
       }
     }
   }
@@ -401,6 +461,14 @@ SweepPlan parse_sweep(const std::string& text, const std::string& source,
     v.error(sn, "seeds", fmt::format("expected a count or a list of seeds, got {}", node_type(sn)));
   }
 
+  const double n_seeds =
+      seed_count ? static_cast<double>(*seed_count) : static_cast<double>(seeds.size());
+  if (v.errors().empty() && static_cast<double>(points.size()) * n_seeds > kMaxRuns)
+    v.error(sn, "seeds",
+            fmt::format("{} points x {:g} seeds = {:g} runs, more than the {:g} a sweep may have",
+                        points.size(), n_seeds, static_cast<double>(points.size()) * n_seeds,
+                        kMaxRuns));
+
   if (!v.errors().empty()) {
     std::string msg = fmt::format("{}: the sweep is not valid:", source);
     for (const auto& e : v.errors()) msg += "\n  " + e;
@@ -435,6 +503,11 @@ SweepPlan parse_sweep(const std::string& text, const std::string& source,
       pt.name += (pt.name.empty() ? "" : "_") + label + "=" + normalized(val);
     }
     pt.name = pt.name.empty() ? "base" : sanitized(pt.name);
+    if (const auto why = bad_dir_name(pt.name))
+      throw Error(
+          fmt::format("{}: {}: point {} ({}) cannot be a directory's name: {}; shorten "
+                      "its values or keys",
+                      source, origins[p], p, pt.name, *why));
     if (const auto [it, fresh] = names.emplace(pt.name, p); !fresh)
       throw Error(fmt::format("{}: points: point {} ({}) repeats point {}", source, p, pt.name,
                               it->second));
@@ -625,7 +698,7 @@ void Sweep::scan() {
   for (std::size_t i = 0; i < plan_.runs.size(); ++i) {
     const fs::path dir = fs::path(out_) / plan_.runs[i].dir;
     std::optional<SweepRecord> r;
-    if (fs::exists(dir / kRecordFile)) {
+    if (present(dir / kRecordFile)) {
       try {
         std::ifstream in(dir / kRecordFile);
         std::stringstream ss;
@@ -638,7 +711,7 @@ void Sweep::scan() {
     bool keep = false;
     if (r && r->sets == plan_.sets(i)) {
       if (r->status == SweepStatus::ok || r->status == SweepStatus::not_reached)
-        keep = fs::exists(dir / "summary.yaml");
+        keep = present(dir / "summary.yaml");
       else if (r->status == SweepStatus::failed)
         keep = !opt_.retry_failed;
     } else if (r) {
@@ -695,7 +768,7 @@ SweepRecord Sweep::execute(std::size_t i) const {
     RunOptions o;
     o.out_dir = dir.string();
     o.progress = opt_.progress;
-    o.resume = fs::exists(dir / "checkpoint.h5");
+    o.resume = present(dir / "checkpoint.h5");
     RunResult res;
     try {
       res = run_scenario(sc, o);

@@ -1,9 +1,13 @@
 // shear_cell_2d: periodic in x, walls at y = 0 (fixed) and y = L/2 (moving),
 // linear shear flow with zero velocity at y = R_p (MODEL.md §2).
 #include <fmt/format.h>
+#include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <random>
+#include <string>
 #include <vector>
 
 #include "framework/domain.hpp"
@@ -13,6 +17,28 @@
 namespace coagulum {
 namespace {
 
+// Particles are indexed by 32 bits (neighbour list, contacts, aggregates).
+constexpr double kMaxParticles = 4294967295.0;
+// Memory a run takes per particle, roughly: the peak resident size grows by
+// about 280 bytes a particle with verlet and 920 with adams (the state,
+// forces, neighbour list, contacts, cell grids; the solver's copies of the
+// state), measured from 1e5 to 4e5 particles on 2 threads; each further
+// thread adds a 24-byte copy of the forces.
+constexpr double kBytesPerParticle = 2048;
+
+double physical_memory() {
+  const long pages = ::sysconf(_SC_PHYS_PAGES), page = ::sysconf(_SC_PAGESIZE);
+  return pages > 0 && page > 0 ? static_cast<double>(pages) * static_cast<double>(page)
+                               : std::numeric_limits<double>::infinity();
+}
+
+std::string bytes_text(double b) {
+  const char* unit[] = {"B", "KiB", "MiB", "GiB", "TiB", "PiB", "EiB"};
+  int k = 0;
+  for (; k < 6 && b >= 1024; ++k) b /= 1024;
+  return fmt::format("{:.3g} {}", b, unit[k]);
+}
+
 class ShearCell2d final : public Domain {
  public:
   ShearCell2d(const Params& p, const Medium& m)
@@ -20,11 +46,29 @@ class ShearCell2d final : public Domain {
     if (H_ < 2 * (m.R_p + min_gap_))
       throw Error(
           fmt::format("L = {:g} m leaves no room for a particle of radius {:g} m", L_, m.R_p));
+    const double n = phi_ * L_ * H_ / (pi * m.R_p * m.R_p);
+    const std::string made = fmt::format(
+        "domain.L = {:g} m, domain.phi = {:g} and material.R_p = {:g} m make", L_, phi_, m.R_p);
+    if (!(n <= kMaxParticles))
+      throw Error(
+          fmt::format("{} {:.3g} particles (phi L^2/2 / (pi R_p^2)), more than the {:.0f} "
+                      "the program can index",
+                      made, n, kMaxParticles));
+    n_ = static_cast<std::size_t>(std::llround(n));
+    if (n_ == 0)
+      throw Error(
+          fmt::format("{} {:.3g} particles (phi L^2/2 / (pi R_p^2)), which rounds to none; "
+                      "raise domain.phi or domain.L",
+                      made, n));
+    const double need = static_cast<double>(n_) * kBytesPerParticle, have = physical_memory();
+    if (need > have)
+      throw Error(
+          fmt::format("{} {} particles, which need about {} of memory (about {} each), "
+                      "more than this machine's {}",
+                      made, n_, bytes_text(need), bytes_text(kBytesPerParticle), bytes_text(have)));
   }
 
-  std::size_t count() const {
-    return static_cast<std::size_t>(std::llround(phi_ * L_ * H_ / (pi * m_.R_p * m_.R_p)));
-  }
+  std::size_t count() const { return n_; }
 
   // Random sequential addition on a cell grid, no two surfaces closer than
   // min_gap, none closer to a wall than min_gap.
@@ -32,10 +76,14 @@ class ShearCell2d final : public Domain {
     const std::size_t n = count();
     const double R = m_.R_p, d_min = 2 * R + min_gap_;
     const double y_lo = R + min_gap_, y_hi = H_ - R - min_gap_;
-    const int nx = std::max(1, static_cast<int>(L_ / d_min));
-    const int ny = std::max(1, static_cast<int>(H_ / d_min));
-    const double cx = L_ / nx, cy = H_ / ny;
-    std::vector<std::vector<std::uint32_t>> cells(static_cast<std::size_t>(nx * ny));
+    // Cells at least d_min wide, and no more of them than about two per
+    // particle however dilute the particles are.
+    const double max_cells = 2.0 * static_cast<double>(n) + 16;
+    const double w = std::max({d_min, std::sqrt(L_) * std::sqrt(H_ / max_cells), L_ / max_cells});
+    const auto nx = static_cast<std::size_t>(std::max(1.0, std::floor(L_ / w)));
+    const auto ny = static_cast<std::size_t>(std::max(1.0, std::floor(H_ / w)));
+    const double cx = L_ / static_cast<double>(nx), cy = H_ / static_cast<double>(ny);
+    std::vector<std::vector<std::uint32_t>> cells(nx * ny);
     std::mt19937_64 rng(seed);
     std::uniform_real_distribution<double> ux(0, L_), uy(y_lo, y_hi);
     s.resize(n);
@@ -49,15 +97,15 @@ class ShearCell2d final : public Domain {
             "phi = {:g} is beyond what random sequential addition reaches here (about 0.5)",
             k * pi * R * R / (L_ * H_), k, n, max_attempts, phi_));
       const double x = ux(rng), y = uy(rng);
-      const int ix = std::min(nx - 1, static_cast<int>(x / cx));
-      const int iy = std::min(ny - 1, static_cast<int>(y / cy));
+      const std::size_t ix = std::min(nx - 1, static_cast<std::size_t>(x / cx));
+      const std::size_t iy = std::min(ny - 1, static_cast<std::size_t>(y / cy));
       bool ok = true;
       for (int ddy = -1; ddy <= 1 && ok; ++ddy) {
-        const int jy = iy + ddy;
-        if (jy < 0 || jy >= ny) continue;
+        if ((ddy < 0 && iy == 0) || (ddy > 0 && iy + 1 >= ny)) continue;
+        const std::size_t jy = iy + ddy;
         for (int ddx = -1; ddx <= 1 && ok; ++ddx) {
-          const int jx = ((ix + ddx) % nx + nx) % nx;
-          for (std::uint32_t q : cells[static_cast<std::size_t>(jy * nx + jx)]) {
+          const std::size_t jx = (ix + nx + ddx) % nx;
+          for (std::uint32_t q : cells[jy * nx + jx]) {
             double dx = s.x[q] - x;
             dx -= L_ * std::nearbyint(dx / L_);
             const double dy = s.y[q] - y;
@@ -73,7 +121,7 @@ class ShearCell2d final : public Domain {
       s.y[k] = y;
       fluid_velocity(x, y, s.vx[k], s.vy[k]);
       s.omega[k] = fluid_rotation();
-      cells[static_cast<std::size_t>(iy * nx + ix)].push_back(static_cast<std::uint32_t>(k));
+      cells[iy * nx + ix].push_back(static_cast<std::uint32_t>(k));
       ++k;
     }
   }
@@ -96,6 +144,7 @@ class ShearCell2d final : public Domain {
 
  private:
   double L_, H_, phi_, G_, min_gap_;
+  std::size_t n_ = 0;
   Medium m_;
 };
 

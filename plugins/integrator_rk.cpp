@@ -6,6 +6,7 @@
 // Spring histories are part of the flat state in both, so every stage sees the
 // history that belongs to it.
 #include <arkode/arkode_erkstep.h>
+#include <fmt/format.h>
 
 #include <cstdlib>
 
@@ -29,8 +30,13 @@ class Rk4 final : public Integrator {
     if (!(t_target > s.t)) return;
     guard_.start(scene);
     const double t0 = s.t;
-    const auto n =
-        std::max<long long>(1, static_cast<long long>(std::ceil((t_target - t0) / dt_ - 1e-6)));
+    const double steps = std::ceil((t_target - t0) / dt_ - 1e-6);
+    if (!(steps <= 1e15))
+      throw Error(
+          fmt::format("rk (rk4): reaching t = {:.6e} s from t = {:.6e} s takes {:.3g} steps of "
+                      "dt = {:.3g} s, more than the 1e15 a run can take",
+                      t_target, t0, steps, dt_));
+    const auto n = std::max<long long>(1, static_cast<long long>(steps));
     for (long long k = 1; k <= n; ++k) {
       const double t_new = k == n ? t_target : t0 + static_cast<double>(k) * dt_;
       const double t = s.t, dt = t_new - t;

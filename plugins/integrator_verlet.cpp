@@ -10,6 +10,8 @@
 // v <- u + (v - u) exp(-dt c_v/m), the rotation towards the fluid's,
 // w <- w_F + (w - w_F) exp(-dt c_w/I); the step is then limited only by the
 // stiffness of the forces.
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cmath>
 
@@ -48,8 +50,13 @@ class Verlet final : public Integrator {
     // Steps of exactly dt_ from the current time; the last one ends on t_target
     // (a remainder within 1e-6 dt_ of a full step is merged into it).
     const double t0 = s.t;
-    const auto n =
-        std::max<long long>(1, static_cast<long long>(std::ceil((t_target - t0) / dt_ - 1e-6)));
+    const double steps = std::ceil((t_target - t0) / dt_ - 1e-6);
+    if (!(steps <= 1e15))
+      throw Error(
+          fmt::format("verlet: reaching t = {:.6e} s from t = {:.6e} s takes {:.3g} steps of "
+                      "dt = {:.3g} s, more than the 1e15 a run can take",
+                      t_target, t0, steps, dt_));
+    const auto n = std::max<long long>(1, static_cast<long long>(steps));
     for (long long k = 1; k <= n; ++k) {
       const bool last = k == n;
       const double t_new = last ? t_target : t0 + static_cast<double>(k) * dt_;
