@@ -291,15 +291,14 @@ SweepPlan parse_sweep(const std::string& text, const std::string& source,
           n, "sweep",
           fmt::format("expected a name of letters, digits, '.', '_', '-', got {}", node_type(n)));
     else if (const auto why = bad_dir_name(n.Scalar()))
-      v.error(n, "sweep",
-              fmt::format("the name is a directory's name under out/sweeps/: {}", *why));
+      v.error(n, "sweep", fmt::format("cannot name a directory under out/sweeps/: {}", *why));
     else
       plan.name = n.Scalar();
   } else if (const auto why = bad_dir_name(plan.name)) {
     v.error(root, "sweep",
-            fmt::format("the name (the file's stem) is a directory's name under out/sweeps/: {}; "
+            fmt::format("the file's stem '{}' cannot name a directory under out/sweeps/: {}; "
                         "give `sweep:`",
-                        *why));
+                        plan.name, *why));
   }
   const YAML::Node scen = root["scenario"];
   if (!scen.IsDefined())

@@ -261,8 +261,17 @@ TEST_CASE("limits: sweep and point names must each be one directory name") {
   for (const std::string name : {".", ".."}) {
     const std::string msg = sweep_refusal(sweep_on_quickstart("sweep: '" + name + "'\n"));
     INFO(msg);
-    CHECK(contains(msg, "s.yaml:2:8: sweep: the name is a directory's name under out/sweeps/: '" +
-                            name + "' names no directory of its own"));
+    CHECK(contains(msg, "s.yaml:2:8: sweep: cannot name a directory under out/sweeps/: '" + name +
+                            "' names no directory of its own"));
+  }
+  TempDir d;
+  try {
+    (void)load_sweep(write(d, "..yaml", sweep_on_quickstart("")));
+    FAIL("no error");
+  } catch (const Error& e) {
+    CHECK(contains(e.what(),
+                   ": sweep: the file's stem '.' cannot name a directory under "
+                   "out/sweeps/: '.' names no directory of its own; give `sweep:`"));
   }
   const std::string msg = sweep_refusal(sweep_on_quickstart(
       "points:\n  - list:\n      - { scenario: '" + std::string(300, 'a') + "' }\n"));
