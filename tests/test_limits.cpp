@@ -12,7 +12,9 @@
 #include <vector>
 
 #include "framework/error.hpp"
+#include "framework/integrator.hpp"
 #include "framework/neighbors.hpp"
+#include "framework/registry.hpp"
 #include "framework/scenario.hpp"
 #include "framework/scene.hpp"
 #include "framework/sweep.hpp"
@@ -324,4 +326,25 @@ TEST_CASE("limits: every usage error exits with status 64") {
   }
   CHECK(cli("--help").status == 0);
   CHECK(cli("--version").status == 0);
+}
+
+TEST_CASE("limits: the fixed-step integrators refuse an interval of more than 1e15 steps") {
+  const Scenario sc = load_scenario(test::source_path("scenarios/two_particles.yaml"));
+  for (const std::string kind : {"verlet", "rk"}) {
+    auto scene = Scene::build(sc, true);
+    Params p = Params::defaults(Registry::global().find(kind)->schema);
+    p.set("dt", 1e-308);
+    if (kind == "rk") p.set_str("method", "rk4");
+    auto integrator = Registry::global().make<Integrator>(kind, p, sc.medium);
+    try {
+      integrator->advance_to(*scene, 1e-8);
+      FAIL("no error");
+    } catch (const Error& e) {
+      INFO(e.what());
+      CHECK(contains(e.what(),
+                     "reaching t = 1.000000e-08 s from t = 0.000000e+00 s takes 1e+300 "
+                     "steps of dt = 1e-308 s, more than the 1e15 a run can take"));
+    }
+    CHECK(scene->state.t == 0);
+  }
 }
