@@ -73,6 +73,9 @@ if(COAGULUM_TESTS)
   add_library(duplicate_vdw MODULE tests/plugins/duplicate_vdw.cpp)
   target_link_libraries(duplicate_vdw PRIVATE coagulum_core)
   set_target_properties(duplicate_vdw PROPERTIES PREFIX "lib")
+  add_library(load_marker MODULE tests/plugins/load_marker.cpp)
+  target_link_libraries(load_marker PRIVATE coagulum_core)
+  set_target_properties(load_marker PROPERTIES PREFIX "lib")
 
   # One executable per test file (tests/test_*.cpp), every doctest case its own
   # CTest entry.
@@ -87,8 +90,9 @@ if(COAGULUM_TESTS)
       COAGULUM_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
       COAGULUM_EXAMPLE_PLUGIN="$<TARGET_FILE:example_force>"
       COAGULUM_DUPLICATE_PLUGIN="$<TARGET_FILE:duplicate_vdw>"
+      COAGULUM_MARKER_PLUGIN="$<TARGET_FILE:load_marker>"
       COAGULUM_EXE="$<TARGET_FILE:coagulum>")
-    add_dependencies(${name} example_force duplicate_vdw coagulum)
+    add_dependencies(${name} example_force duplicate_vdw load_marker coagulum)
     doctest_discover_tests(${name} WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
   endforeach()
 endif()

@@ -85,12 +85,25 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   app.fallthrough();
 
+  // A plug-in library runs code when it is loaded, so it is loaded only with consent.
+  PluginTrust trust;
+  auto add_trust = [&](CLI::App* c) {
+    c->add_flag("--allow-plugins", trust.any,
+                "load every plug-in library the scenario names (each runs its code)");
+    c->add_option("--plugin-dir", trust.dirs,
+                  "load the plug-in libraries that lie in or below DIR (repeatable; also "
+                  "COAGULUM_PLUGIN_DIRS)")
+        ->allow_extra_args(false)
+        ->check(CLI::ExistingDirectory);
+  };
+
   std::string file;
   std::vector<std::string> sets;
   auto add_common = [&](CLI::App* c, bool file_required) {
     auto* o = c->add_option("FILE", file, "scenario YAML (default: the built-in two_particles)");
     if (file_required) o->required();
     c->add_option("--set", sets, "override a key: --set interactions.edl.psi0=-0.03")->take_all();
+    add_trust(c);
   };
 
   auto* c_validate = app.add_subcommand("validate", "check a scenario and report every problem");
@@ -100,7 +113,7 @@ int main(int argc, char** argv) {
   bool markdown = false;
   std::vector<std::string> libs;
   c_plugins->add_flag("--markdown", markdown, "print as a Markdown reference");
-  c_plugins->add_option("--load", libs, "also load these plug-in libraries");
+  c_plugins->add_option("--load", libs, "also load these plug-in libraries (consents to them)");
   auto* c_curve =
       app.add_subcommand("force-curve", "tabulate h U F of the pair normal interaction");
   add_common(c_curve, false);
@@ -124,6 +137,7 @@ int main(int argc, char** argv) {
   c_analyze->add_option("TRAJ", traj, "trajectory.h5 written by coagulum run")->required();
   c_analyze->add_option("--bond-threshold", bond_threshold,
                         "bonded below this surface gap (m; default: the scenario's h_bond)");
+  add_trust(c_analyze);
   auto* c_pec = app.add_subcommand("pec", "find the critical Peclet number by bisection (Fig. 2)");
   add_common(c_pec, false);
   PecOptions pec_opt;
@@ -144,6 +158,7 @@ int main(int argc, char** argv) {
   c_sweep->add_flag("--retry-failed", sweep_opt.retry_failed,
                     "run again the runs an earlier launch recorded as failed");
   c_sweep->add_flag("--dry-run", dry_run, "list the runs with their overrides; run nothing");
+  add_trust(c_sweep);
 
   try {
     app.parse(argc, argv);
@@ -159,6 +174,9 @@ int main(int argc, char** argv) {
 
   try {
     for (const auto& e : Registry::global().take_deferred_errors()) throw Error(e);
+    for (auto& d : plugin_dirs_from_environment()) trust.dirs.push_back(std::move(d));
+    trust.libraries = libs;
+    Registry::global().set_trust(trust);
     if (c_plugins->parsed()) {
       for (const auto& l : libs) Registry::global().load_library(l);
       print_plugins(markdown);

@@ -3,11 +3,43 @@
 #include <dlfcn.h>
 #include <fmt/format.h>
 
+#include <algorithm>
+#include <cstdlib>
 #include <filesystem>
+#include <optional>
+#include <sstream>
 
 #include "framework/error.hpp"
 
 namespace coagulum {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+// The path with every symbolic link resolved, or nothing when it names nothing.
+std::optional<fs::path> real_path(const fs::path& p) {
+  std::error_code ec;
+  fs::path r = fs::canonical(p, ec);
+  if (ec) return std::nullopt;
+  return r;
+}
+
+bool within(const fs::path& file, const fs::path& dir) {
+  return std::mismatch(dir.begin(), dir.end(), file.begin(), file.end()).first == dir.end();
+}
+
+}  // namespace
+
+std::vector<std::string> plugin_dirs_from_environment() {
+  std::vector<std::string> dirs;
+  const char* e = std::getenv("COAGULUM_PLUGIN_DIRS");
+  if (!e) return dirs;
+  std::stringstream ss(e);
+  for (std::string d; std::getline(ss, d, ':');)
+    if (!d.empty()) dirs.push_back(d);
+  return dirs;
+}
 
 const char* kind_name(PluginKind k) {
   switch (k) {
@@ -63,9 +95,40 @@ std::vector<std::string> Registry::take_deferred_errors() {
   return v;
 }
 
+void Registry::set_trust(const PluginTrust& trust) {
+  trust_any_ = trust.any;
+  trusted_dirs_.clear();
+  trusted_libraries_.clear();
+  std::error_code ec;
+  for (const auto& d : trust.dirs)
+    if (const auto r = real_path(d); r && fs::is_directory(*r, ec))
+      trusted_dirs_.push_back(r->string());
+  for (const auto& l : trust.libraries)
+    if (const auto r = real_path(l)) trusted_libraries_.push_back(r->string());
+}
+
 void Registry::load_library(const std::string& path) {
   std::error_code ec;
-  const std::string canonical = std::filesystem::weakly_canonical(path, ec).string();
+  const auto real = real_path(path);
+  if (!real || fs::is_directory(*real, ec))
+    throw Error(fmt::format("plug-in library '{}' could not be loaded: {}", path,
+                            real ? "it is a directory" : "no such file"));
+  // The file checked is the file loaded: dlopen gets its real path, which
+  // holds a '/', so the system's library search never applies.
+  const std::string canonical = real->string();
+  const bool trusted = trust_any_ ||
+                       std::find(trusted_libraries_.begin(), trusted_libraries_.end(), canonical) !=
+                           trusted_libraries_.end() ||
+                       std::any_of(trusted_dirs_.begin(), trusted_dirs_.end(),
+                                   [&](const std::string& d) { return within(*real, d); });
+  if (!trusted) {
+    const std::string dir = real->parent_path().string();
+    throw Error(fmt::format(
+        "plug-in library '{}' is not loaded: loading a library runs its code, and nothing "
+        "consents to this one; to consent, give --allow-plugins, or --plugin-dir {}, or list {} "
+        "in COAGULUM_PLUGIN_DIRS",
+        canonical, dir, dir));
+  }
   for (const auto& l : loaded_)
     if (l == canonical) return;
   // A library's registrars run once per process, so a second dlopen of a
@@ -74,7 +137,7 @@ void Registry::load_library(const std::string& path) {
   const std::size_t before = entries_.size();
   origin_ = path;
   deferred_.clear();
-  void* handle = dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);
+  void* handle = dlopen(canonical.c_str(), RTLD_NOW | RTLD_LOCAL);
   origin_ = "built-in";
   if (!handle) {
     const char* why = dlerror();

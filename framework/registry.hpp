@@ -61,6 +61,20 @@ struct PluginInfo {
   std::string origin;  // "built-in" or the library it came from
 };
 
+// What the user consented to load. A library runs its code the moment it is
+// loaded, so a library is loaded only when this covers it; by default nothing
+// does, and a scenario, a trajectory's stored scenario or a sweep file naming
+// a library is refused.
+struct PluginTrust {
+  bool any = false;                    // --allow-plugins: every library
+  std::vector<std::string> dirs;       // libraries whose real path lies in or below one of these
+  std::vector<std::string> libraries;  // these libraries (`coagulum plugins --load`)
+};
+
+// The directories listed in COAGULUM_PLUGIN_DIRS (':'-separated; empty
+// entries are skipped, so an empty entry never means the working directory).
+std::vector<std::string> plugin_dirs_from_environment();
+
 template <class Base>
 using Factory = std::function<std::unique_ptr<Base>(const Params&, const Medium&)>;
 
@@ -83,10 +97,16 @@ class Registry {
     return std::any_cast<const Factory<Base>&>(f)(p, m);
   }
 
-  // Loads an out-of-tree plug-in library. Throws an Error naming the library
-  // when it cannot be loaded, registers nothing, or registers a name already
-  // taken. Loading the same library twice is a no-op; loading a rejected one
-  // again repeats its error.
+  // Which libraries load_library may load; paths are taken as real paths now.
+  void set_trust(const PluginTrust& trust);
+
+  // Loads an out-of-tree plug-in library from a file: a relative path is
+  // relative to the working directory, and the system's library search never
+  // applies. Throws an Error naming the library when no such file exists, when
+  // the trust does not cover it (then nothing of it runs), when it cannot be
+  // loaded, registers nothing, or registers a name already taken. Loading the
+  // same library twice is a no-op; loading a rejected one again repeats its
+  // error.
   void load_library(const std::string& path);
 
   // Errors raised while static registrars ran (duplicates); cleared on read.
@@ -105,6 +125,8 @@ class Registry {
   std::vector<std::string> deferred_;
   std::vector<std::string> loaded_;
   std::map<std::string, std::string> rejected_;  // library -> why, to repeat on a second load
+  bool trust_any_ = false;
+  std::vector<std::string> trusted_dirs_, trusted_libraries_;  // real paths
   std::string origin_ = "built-in";
 };
 

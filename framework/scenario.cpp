@@ -407,7 +407,13 @@ Scenario parse_scenario(const std::string& text, const std::string& source,
       v.error(libs, "plugins",
               fmt::format("expected a list of library paths, got {}", node_type(libs)));
     } else {
-      const auto base = std::filesystem::path(source).parent_path();
+      // A relative name is looked for beside the scenario file, then in the
+      // working directory, and loaded by its absolute path: the system's
+      // library search never applies.
+      namespace fs = std::filesystem;
+      std::error_code ec;
+      const bool from_file = fs::is_regular_file(source, ec);
+      const fs::path base = from_file ? fs::absolute(source, ec).parent_path() : fs::path();
       for (std::size_t k = 0; k < libs.size(); ++k) {
         const std::string kpath = fmt::format("plugins[{}]", k);
         if (!libs[k].IsScalar() || libs[k].Scalar().empty()) {
@@ -416,16 +422,30 @@ Scenario parse_scenario(const std::string& text, const std::string& source,
                               libs[k].IsScalar() ? "an empty string" : node_type(libs[k])));
           continue;
         }
-        std::filesystem::path lib = libs[k].Scalar();
-        if (lib.is_relative() && !base.empty() && !std::filesystem::exists(lib)) lib = base / lib;
+        const fs::path name = libs[k].Scalar();
+        std::vector<std::string> tried;
+        if (name.is_relative() && from_file)
+          tried.push_back((base / name).lexically_normal().string());
+        if (const auto p = fs::absolute(name, ec).lexically_normal().string();
+            std::find(tried.begin(), tried.end(), p) == tried.end())
+          tried.push_back(p);
+        const auto lib = std::find_if(tried.begin(), tried.end(),
+                                      [&](const std::string& p) { return fs::exists(p, ec); });
+        if (lib == tried.end()) {
+          v.error(libs[k], kpath,
+                  fmt::format("plug-in library '{}' could not be loaded: no such file (looked for "
+                              "{})",
+                              name.string(), join(tried)));
+          continue;
+        }
         try {
-          Registry::global().load_library(lib.string());
-          sc.plugin_libraries.push_back(lib.string());
+          Registry::global().load_library(*lib);
+          sc.plugin_libraries.push_back(*lib);
         } catch (const Error& e) {
           v.error(libs[k], kpath, e.what());
         }
       }
-      // As loaded, so that the resolved scenario finds them from anywhere.
+      // Absolute, so that the resolved scenario finds them from anywhere.
       for (const auto& lib : sc.plugin_libraries) res["plugins"].push_back(lib);
     }
   }

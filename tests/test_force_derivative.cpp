@@ -89,7 +89,12 @@ void check_force_is_minus_dU(const std::function<double(double)>& U,
 }
 
 // Load the out-of-tree example too, so that a plug-in from a library is covered.
-void load_example() { Registry::global().load_library(COAGULUM_EXAMPLE_PLUGIN); }
+void load_example() {
+  PluginTrust t;
+  t.libraries = {COAGULUM_EXAMPLE_PLUGIN};
+  Registry::global().set_trust(t);
+  Registry::global().load_library(COAGULUM_EXAMPLE_PLUGIN);
+}
 
 }  // namespace
 

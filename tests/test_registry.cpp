@@ -3,8 +3,10 @@
 // library load fails. The registry is one per process and a library's
 // registrars run once, so every case here holds in any order and when all run
 // in one process.
+#include <dlfcn.h>
 #include <doctest/doctest.h>
 #include <fmt/format.h>
+#include <link.h>
 #include <sys/wait.h>
 
 #include <cmath>
@@ -41,6 +43,19 @@ std::string load_error(const std::string& lib) {
     return e.what();
   }
   return "";
+}
+
+// Loading a library runs its code, so the tests consent to what they load.
+void trust_the_build() {
+  PluginTrust t;
+  t.dirs = {std::filesystem::path(example_lib).parent_path().string()};
+  Registry::global().set_trust(t);
+}
+
+void trust_everything() {
+  PluginTrust t;
+  t.any = true;
+  Registry::global().set_trust(t);
 }
 
 // The example scenario with the library given the way a user would give it on
@@ -121,6 +136,7 @@ TEST_CASE("registry: every parameter of every schema has a unit - a doc and a sa
 }
 
 TEST_CASE("registry: loading the example library registers example_exponential") {
+  trust_the_build();
   Registry::global().load_library(example_lib);
   const PluginInfo* p = Registry::global().find("example_exponential");
   REQUIRE(p != nullptr);
@@ -139,6 +155,7 @@ TEST_CASE("registry: loading the example library registers example_exponential")
 }
 
 TEST_CASE("registry: a scenario listing the example library composes its term") {
+  trust_the_build();
   const Scenario sc = example_scenario();
   REQUIRE(sc.plugin_libraries.size() == 1);
   CHECK(canonical(sc.plugin_libraries[0]) == canonical(example_lib));
@@ -162,19 +179,22 @@ TEST_CASE("registry: a scenario listing the example library composes its term") 
 }
 
 TEST_CASE("registry: a relative plugins: path is found beside the scenario file") {
-  const std::filesystem::path dir = test::source_path("tests/scenarios");
-  const std::string rel = std::filesystem::relative(example_lib, dir).string();
-  const std::string text = fmt::format(
+  trust_the_build();
+  const test::TempDir dir;
+  const std::string rel = std::filesystem::relative(example_lib, dir.path).string();
+  const std::string file = dir.sub("relative.yaml");
+  std::ofstream(file) << fmt::format(
       "scenario: relative\nplugins: [{}]\ndomain: {{kind: free}}\n"
       "interactions: {{example_exponential: {{}}}}\n",
       rel);
-  const Scenario sc = parse_scenario(text, (dir / "relative.yaml").string());
+  const Scenario sc = load_scenario(file);
   REQUIRE(sc.plugin_libraries.size() == 1);
-  CHECK(canonical(sc.plugin_libraries[0]) == canonical(example_lib));
+  CHECK(sc.plugin_libraries[0] == example_lib);
   CHECK(sc.interaction("example_exponential")["lambda"] == 1e-9);
 }
 
 TEST_CASE("registry: a library that registers a taken name is refused - naming both") {
+  trust_the_build();
   for (int attempt = 0; attempt < 2; ++attempt) {  // the second load repeats the reason
     const std::string msg = load_error(duplicate_lib);
     INFO(msg);
@@ -206,6 +226,7 @@ TEST_CASE("registry: a library path that does not exist is named") {
 }
 
 TEST_CASE("registry: a file that is not a library fails clearly") {
+  trust_everything();
   const std::string not_lib = test::source_path("scenarios/two_particles.yaml");
   const std::string msg = load_error(not_lib);
   INFO(msg);
@@ -216,9 +237,18 @@ TEST_CASE("registry: a file that is not a library fails clearly") {
 }
 
 TEST_CASE("registry: a library that registers nothing is refused") {
-  // The C math library is a shared library with no registrar in it.
+  // The C math library is a shared library with no registrar in it; by its path,
+  // since a bare name is no file.
+  void* h = dlopen("libm.so.6", RTLD_NOW | RTLD_NOLOAD);
+  REQUIRE(h != nullptr);
+  link_map* map = nullptr;
+  REQUIRE(dlinfo(h, RTLD_DI_LINKMAP, &map) == 0);
+  const std::string libm = map->l_name;
+  dlclose(h);
+  REQUIRE(libm.find('/') != std::string::npos);
+  trust_everything();
   for (int attempt = 0; attempt < 2; ++attempt)
-    CHECK(contains(load_error("libm.so.6"), "'libm.so.6' loaded but registered no plug-in"));
+    CHECK(contains(load_error(libm), "'" + libm + "' loaded but registered no plug-in"));
 }
 
 TEST_CASE("registry: the program loads - lists and uses the example library") {
@@ -230,15 +260,16 @@ TEST_CASE("registry: the program loads - lists and uses the example library") {
   CHECK(r.status == 0);
   CHECK(contains(r.out, "## `example_exponential`"));
   CHECK(contains(r.out, "| `lambda` | m | 1e-09 | (0, inf) | decay length |"));
-  r = cli(fmt::format("validate tests/scenarios/example_plugin.yaml --set 'plugins=[{}]'",
-                      example_lib));
+  r = cli(fmt::format(
+      "validate tests/scenarios/example_plugin.yaml --set 'plugins=[{}]' --allow-plugins",
+      example_lib));
   INFO(r.out);
   CHECK(r.status == 0);
   CHECK(contains(r.out, "valid (2 interaction plug-ins"));
   r = cli(fmt::format(
-      "force-curve tests/scenarios/example_plugin.yaml --set 'plugins=[{}]' --h-min 1e-9 "
-      "--h-max 25e-9 --n 2",
-      example_lib));
+      "force-curve tests/scenarios/example_plugin.yaml --set 'plugins=[{}]' --plugin-dir '{}' "
+      "--h-min 1e-9 --h-max 25e-9 --n 2",
+      example_lib, std::filesystem::path(example_lib).parent_path().string()));
   CHECK(r.status == 0);
   CHECK(contains(r.out, "h\tU\tF\n"));
   r = cli("validate tests/scenarios/example_plugin.yaml");

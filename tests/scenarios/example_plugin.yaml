@@ -1,7 +1,8 @@
 # The out-of-tree example plug-in (examples/example_force) beside vdw. Where its
-# library lies depends on the build, so the path comes on the command line:
+# library lies depends on the build, so the path comes on the command line, and
+# loading it (it runs code) takes consent:
 #   coagulum force-curve tests/scenarios/example_plugin.yaml \
-#     --set 'plugins=[build/libexample_force.so]'
+#     --set 'plugins=[build/libexample_force.so]' --plugin-dir build
 # (a scenario of your own would list it here: plugins: [path/to/libexample_force.so]).
 scenario: example_plugin
 domain: { kind: free }
