@@ -47,8 +47,13 @@ std::string hdf5_reason() {
   return d.front();
 }
 
+// HDF5 1.10 frees a file whose closing failed (a full disk while it flushes)
+// but keeps its identifier, and its exit handler then closes it again and
+// crashes. Every file here is closed explicitly, so the handler is not
+// installed; this must precede the first call that starts the library.
 void quiet_hdf5() {
   static const bool once = [] {
+    H5dont_atexit();
     H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
     return true;
   }();
@@ -209,6 +214,20 @@ void write_string_dataset(hid_t loc, const char* name, const std::string& v) {
   check_ok(H5Dwrite(d, t, H5S_ALL, H5S_ALL, H5P_DEFAULT, &p), what);
 }
 
+// The latest file format: SWMR needs it, and it checksums all metadata.
+// `clear_status`: opens a file whose writer was killed, which still reads as
+// open for writing (what h5clear -s does; the caller holds the writer's lock).
+Id latest_format(bool clear_status = false) {
+  const char* what = "setting up the file access";
+  Id p = make(H5Pcreate(H5P_FILE_ACCESS), what);
+  check_ok(H5Pset_libver_bounds(p, H5F_LIBVER_LATEST, H5F_LIBVER_LATEST), what);
+  if (clear_status) {
+    hbool_t clear = true;
+    check_ok(H5Pset(p, "clear_status_flags", &clear), what);
+  }
+  return p;
+}
+
 std::vector<hsize_t> extent(hid_t d) {
   Id s = make(H5Dget_space(d), "reading a dataspace");
   const int rank = H5Sget_simple_extent_ndims(s);
@@ -218,14 +237,20 @@ std::vector<hsize_t> extent(hid_t d) {
   return dims;
 }
 
-// A fixed-size array dataset (checkpoints).
+// A fixed-size array dataset; `checksum`: one chunk with a Fletcher32
+// checksum, which reading verifies.
 void write_array(hid_t loc, const char* name, hid_t file_type, hid_t mem_type,
-                 const std::vector<hsize_t>& dims, const void* data) {
+                 const std::vector<hsize_t>& dims, const void* data, bool checksum = false) {
   const std::string what = fmt::format("writing {}", name);
   Id s = make(H5Screate_simple(static_cast<int>(dims.size()), dims.data(), nullptr), what);
-  Id d = make(H5Dcreate2(loc, name, file_type, s, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), what);
   hsize_t n = 1;
   for (hsize_t x : dims) n *= x;
+  Id plist = make(H5Pcreate(H5P_DATASET_CREATE), what);
+  if (checksum && n > 0) {
+    check_ok(H5Pset_chunk(plist, static_cast<int>(dims.size()), dims.data()), what);
+    check_ok(H5Pset_fletcher32(plist), what);
+  }
+  Id d = make(H5Dcreate2(loc, name, file_type, s, H5P_DEFAULT, plist, H5P_DEFAULT), what);
   if (n > 0) check_ok(H5Dwrite(d, mem_type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data), what);
 }
 template <class T>
@@ -276,8 +301,10 @@ struct Series {
     return s;
   }
 
-  // Chunks of one sample for particle data (written once, never rewritten);
-  // 1024 samples for scalars (rewritten in place while they fill).
+  // Chunks of one sample for particle data (written once, never rewritten),
+  // with a Fletcher32 checksum; 1024 samples for scalars (rewritten in place
+  // while they fill, so without: a reader of the live file could read one
+  // half-rewritten, with the samples it reads intact but not the checksum).
   static Id make_extensible(hid_t g, const char* name, hid_t file_type,
                             const std::vector<hsize_t>& inner) {
     std::vector<hsize_t> dims{0}, maxdims{H5S_UNLIMITED}, chunk{inner.empty() ? 1024u : 1u};
@@ -291,6 +318,7 @@ struct Series {
         make(H5Screate_simple(static_cast<int>(dims.size()), dims.data(), maxdims.data()), what);
     Id plist = make(H5Pcreate(H5P_DATASET_CREATE), what);
     check_ok(H5Pset_chunk(plist, static_cast<int>(chunk.size()), chunk.data()), what);
+    if (!inner.empty()) check_ok(H5Pset_fletcher32(plist), what);
     return make(H5Dcreate2(g, name, file_type, space, H5P_DEFAULT, plist, H5P_DEFAULT), what);
   }
 
@@ -374,25 +402,66 @@ const char* const kObservables[] = {"n_p", "n_p2", "n_aggregates", "largest_aggr
 // allocated end: a full disk then fails that reservation, between samples,
 // while every write of HDF5 lands on space already held.
 struct TrajectoryWriter::Impl {
-  Id file, parameters;
+  Id file, parameters, committed;
   Series position, velocity, aggregate;
   Series obs[4];
   std::size_t n = 0;
   bool periodic = false;
   double Lx = 0;
   std::vector<double> buf;
-  int fd = -1;                            // the same file, for the reservation
+  int fd = -1;                            // the same file: the lock and the reservation
   hsize_t reserve = 0, base_reserve = 0;  // bytes held beyond the allocated end
   haddr_t last_eoa = 0;                   // allocated end at the last commit
 
   ~Impl() {
     if (fd >= 0) ::close(fd);
   }
-  void open_fd(const std::string& path) {
-    fd = ::open(path.c_str(), O_WRONLY);
+  // HDF5 gives up its own lock on the file once SWMR writing starts, so the
+  // writer holds one of its own (an open file description lock, which
+  // HDF5's flock does not meet) while it has the file: a second writer
+  // would destroy the file.
+  void lock(const std::string& path, bool create) {
+    fd = ::open(path.c_str(), O_WRONLY | O_CLOEXEC | (create ? O_CREAT : 0), 0666);
     if (fd < 0)
-      throw H5Failure(fmt::format("opening for the reservation: {}", std::strerror(errno)));
+      throw H5Failure(fmt::format("{}: {}",
+                                  create ? "cannot create the trajectory file"
+                                         : "cannot open the trajectory to continue it",
+                                  std::strerror(errno)));
+    struct flock l {};
+    l.l_type = F_WRLCK;
+    l.l_whence = SEEK_SET;
+    if (::fcntl(fd, F_OFD_SETLK, &l) != 0) {
+      const int e = errno;
+      ::close(fd);
+      fd = -1;
+      throw H5Failure(e == EAGAIN || e == EACCES
+                          ? "another writer has it open (a run still going on in this directory?)"
+                          : fmt::format("locking for writing: {}", std::strerror(e)));
+    }
     base_reserve = 4 * (n * (2 * 16 + 4) + 4 * 24) + 256 * 1024;
+  }
+  // After this only appends and writes of existing datasets: readers may
+  // open the file (H5F_ACC_SWMR_READ) while it is written. Files of an
+  // older format (before SWMR) are continued without.
+  void start_swmr() {
+    H5F_info2_t info{};
+    check_ok(H5Fget_info2(file, &info), "reading the file's format");
+    if (info.super.version >= 3) check_ok(H5Fstart_swmr_write(file), "starting SWMR writing");
+  }
+  void write_counts(std::size_t samples, std::size_t frames) {
+    const std::int64_t v[2] = {static_cast<std::int64_t>(samples),
+                               static_cast<std::int64_t>(frames)};
+    check_ok(H5Dwrite(committed, H5T_NATIVE_INT64, H5S_ALL, H5S_ALL, H5P_DEFAULT, v),
+             "writing the committed counts");
+  }
+  // Closes every identifier; the file last.
+  void close_objects() {
+    position = Series();
+    velocity = Series();
+    aggregate = Series();
+    for (auto& s : obs) s = Series();
+    committed.reset();
+    parameters.reset();
   }
   haddr_t eoa() const {
     haddr_t a = 0;
@@ -435,6 +504,7 @@ void TrajectoryWriter::guarded(const char* what, F&& f) {
     f();
   } catch (const H5Failure& e) {
     failed_ = true;
+    close();  // quietly, as failed_ is set: the file is let go at once
     throw Error(fmt::format("{}: {}", path_, e.what()));
   }
 }
@@ -451,8 +521,10 @@ TrajectoryWriter::TrajectoryWriter(const std::string& path, const TrajectoryHead
   m.periodic = h.periodic_x;
   m.Lx = h.Lx;
   try {
-    m.file = make(H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT),
+    m.lock(path, true);
+    m.file = make(H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, latest_format()),
                   "cannot create the trajectory file");
+    m.reserve_space();  // before HDF5 writes anything
     {
       Id g = create_group(m.file, "h5md");
       const int version[2] = {1, 1};
@@ -485,12 +557,20 @@ TrajectoryWriter::TrajectoryWriter(const std::string& path, const TrajectoryHead
     m.parameters = create_group(m.file, "parameters");
     write_string_dataset(m.parameters, "scenario_yaml", h.scenario_yaml);
     write_string_dataset(m.parameters, "version", COAGULUM_VERSION);
-    write_attr_i64(m.parameters, "samples", 0);
-    write_attr_i64(m.parameters, "frames", 0);
+    const std::int64_t none[2] = {0, 0};
+    write_array(m.parameters, "committed", H5T_STD_I64LE, H5T_NATIVE_INT64, {2}, none);
+    m.committed = open_dataset(m.parameters, "committed");
     check_ok(H5Fflush(m.file, H5F_SCOPE_LOCAL), "flushing");
-    m.open_fd(path);
     m.reserve_space();
+    m.start_swmr();
   } catch (const H5Failure& e) {
+    // What there is of the file is of no use: it goes, and so does the lock.
+    const bool mine = m.fd >= 0;
+    m.close_objects();
+    m.file.reset();
+    impl_.reset();
+    std::error_code ec;
+    if (mine) std::filesystem::remove(path, ec);
     throw Error(fmt::format("{}: {}", path, e.what()));
   }
 }
@@ -501,7 +581,9 @@ std::unique_ptr<TrajectoryWriter> TrajectoryWriter::reopen(const std::string& pa
   quiet_hdf5();
   auto m = std::make_unique<Impl>();
   try {
-    m->file = make(H5Fopen(path.c_str(), H5F_ACC_RDWR, H5P_DEFAULT),
+    m->lock(path, false);
+    // A writer killed in SWMR mode leaves the file marked as open for writing.
+    m->file = make(H5Fopen(path.c_str(), H5F_ACC_RDWR, latest_format(true)),
                    "cannot open the trajectory to continue it");
     Id all = open_group(m->file, "particles/all");
     m->position = Series::open(all, "position", H5T_NATIVE_DOUBLE);
@@ -517,16 +599,29 @@ std::unique_ptr<TrajectoryWriter> TrajectoryWriter::reopen(const std::string& pa
       if (m->periodic) m->Lx = read_array<double>(box, "edges", H5T_NATIVE_DOUBLE).at(0);
     }
     m->parameters = open_group(m->file, "parameters");
-    const auto have_s = read_attr_scalar<std::int64_t>(m->parameters, "samples", H5T_NATIVE_INT64);
-    const auto have_f = read_attr_scalar<std::int64_t>(m->parameters, "frames", H5T_NATIVE_INT64);
+    std::int64_t have_s = 0, have_f = 0;
+    if (exists(m->parameters, "committed")) {
+      const auto v = read_array<std::int64_t>(m->parameters, "committed", H5T_NATIVE_INT64);
+      have_s = v.at(0);
+      have_f = v.at(1);
+    } else {  // a file of an older version: the counts only as attributes
+      have_s = read_attr_scalar<std::int64_t>(m->parameters, "samples", H5T_NATIVE_INT64);
+      have_f = read_attr_scalar<std::int64_t>(m->parameters, "frames", H5T_NATIVE_INT64);
+      const std::int64_t none[2] = {0, 0};
+      write_array(m->parameters, "committed", H5T_STD_I64LE, H5T_NATIVE_INT64, {2}, none);
+    }
+    m->committed = open_dataset(m->parameters, "committed");
     if (static_cast<std::size_t>(have_s) < samples || static_cast<std::size_t>(have_f) < frames)
       throw H5Failure(
           fmt::format("holds {} samples and {} frames, fewer than the checkpoint's {} and {}",
                       have_s, have_f, samples, frames));
     for (auto* s : {&m->position, &m->velocity, &m->aggregate}) s->truncate(frames);
     for (auto& s : m->obs) s.truncate(samples);
-    write_attr_i64(m->parameters, "samples", static_cast<std::int64_t>(samples));
-    write_attr_i64(m->parameters, "frames", static_cast<std::int64_t>(frames));
+    m->write_counts(samples, frames);
+    // The attributes count a finished file; they return when it is closed.
+    for (const char* a : {"samples", "frames"})
+      if (H5Aexists(m->parameters, a) > 0)
+        check_ok(H5Adelete(m->parameters, a), fmt::format("removing attribute {}", a));
     if (!scenario_yaml.empty()) {
       Id d = open_dataset(m->parameters, "scenario_yaml");
       Id t = vlen_string_type();
@@ -534,8 +629,8 @@ std::unique_ptr<TrajectoryWriter> TrajectoryWriter::reopen(const std::string& pa
       check_ok(H5Dwrite(d, t, H5S_ALL, H5S_ALL, H5P_DEFAULT, &p), "writing scenario_yaml");
     }
     check_ok(H5Fflush(m->file, H5F_SCOPE_LOCAL), "flushing");
-    m->open_fd(path);
     m->reserve_space();
+    m->start_swmr();
   } catch (const H5Failure& e) {
     throw Error(fmt::format("{}: {}", path, e.what()));
   }
@@ -599,8 +694,7 @@ void TrajectoryWriter::commit() {
     Impl& m = *impl_;
     // The data first, the counts that make it count only after it is on disk.
     check_ok(H5Fflush(m.file, H5F_SCOPE_LOCAL), "flushing");
-    write_attr_i64(m.parameters, "samples", static_cast<std::int64_t>(pending_samples_));
-    write_attr_i64(m.parameters, "frames", static_cast<std::int64_t>(pending_frames_));
+    m.write_counts(pending_samples_, pending_frames_);
     check_ok(H5Fflush(m.file, H5F_SCOPE_LOCAL), "flushing");
     samples_ = pending_samples_;
     frames_ = pending_frames_;
@@ -613,16 +707,31 @@ void TrajectoryWriter::close() {
   std::unique_ptr<Impl> m = std::move(impl_);
   const bool failed = failed_;
   failed_ = true;
-  m->position = Series();
-  m->velocity = Series();
-  m->aggregate = Series();
-  for (auto& s : m->obs) s = Series();
-  m->parameters.reset();
+  m->close_objects();
   m->release_space();
   const hid_t f = m->file.release();
   if (f < 0) return;
-  const herr_t r = H5Fclose(f);
-  if (r < 0 && !failed) throw Error(fmt::format("{}: closing: {}", path_, hdf5_reason()));
+  if (H5Fclose(f) < 0) {
+    if (!failed) throw Error(fmt::format("{}: closing: {}", path_, hdf5_reason()));
+    return;
+  }
+  if (failed) return;
+  // Attributes cannot change in SWMR mode: the counts of the finished file
+  // are written once it is closed, for readers that know only these. Readers
+  // may still have the file open (and HDF5's lock with it); our own lock
+  // keeps other writers out.
+  try {
+    Id fapl = latest_format();
+    check_ok(H5Pset_file_locking(fapl, false, true), "setting up the file access");
+    Id file = make(H5Fopen(path_.c_str(), H5F_ACC_RDWR, fapl), "reopening to record the counts");
+    Id p = open_group(file, "parameters");
+    write_attr_i64(p, "samples", static_cast<std::int64_t>(samples_));
+    write_attr_i64(p, "frames", static_cast<std::int64_t>(frames_));
+    p.reset();
+    if (H5Fclose(file.release()) < 0) throw H5Failure(fmt::format("closing: {}", hdf5_reason()));
+  } catch (const H5Failure& e) {
+    throw Error(fmt::format("{}: {}", path_, e.what()));
+  }
 }
 
 // ---------------------------------------------------------------- reader
@@ -639,7 +748,8 @@ TrajectoryReader::TrajectoryReader(const std::string& path)
   Impl& m = *impl_;
   try {
     if (!std::filesystem::exists(path)) throw H5Failure("no such file");
-    m.file = make(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT),
+    // SWMR reading: the file may be open for writing by a run.
+    m.file = make(H5Fopen(path.c_str(), H5F_ACC_RDONLY | H5F_ACC_SWMR_READ, H5P_DEFAULT),
                   "cannot open as an HDF5 trajectory");
     if (!exists(m.file, "particles") || !exists(m.file, "observables"))
       throw H5Failure("not an H5MD trajectory of coagulum (no /particles or /observables)");
@@ -667,7 +777,12 @@ TrajectoryReader::TrajectoryReader(const std::string& path)
     hsize_t frames = std::min({m.position.length(), m.velocity.length(), m.aggregate.length()});
     hsize_t samples = m.obs[0].length();
     for (auto& s : m.obs) samples = std::min(samples, s.length());
-    if (exists(m.file, "parameters")) {
+    if (exists(m.file, "parameters/committed")) {
+      const auto v = read_array<std::int64_t>(m.file, "parameters/committed", H5T_NATIVE_INT64);
+      if (v.size() != 2) throw H5Failure("/parameters/committed: expected [samples, frames]");
+      samples = std::min<hsize_t>(samples, static_cast<hsize_t>(std::max<std::int64_t>(0, v[0])));
+      frames = std::min<hsize_t>(frames, static_cast<hsize_t>(std::max<std::int64_t>(0, v[1])));
+    } else if (exists(m.file, "parameters")) {  // written before the counts were a dataset
       Id p = open_group(m.file, "parameters");
       if (H5Aexists(p, "frames") > 0)
         frames = std::min<hsize_t>(
@@ -783,20 +898,75 @@ std::vector<int> TrajectoryReader::aggregates(std::size_t k) const {
 
 namespace {
 
-void sync_file(const std::string& path) {
-  const int fd = ::open(path.c_str(), O_RDONLY);
-  if (fd < 0) throw H5Failure(fmt::format("syncing: {}", std::strerror(errno)));
-  const int r = ::fsync(fd);
-  const int e = errno;
-  ::close(fd);
-  if (r != 0) throw H5Failure(fmt::format("syncing: {}", std::strerror(e)));
+// FNV-1a (64 bits) over every value of a checkpoint, in a fixed order:
+// Fletcher32 covers the arrays as HDF5 reads them, this everything, the
+// attributes and strings too.
+class Digest {
+ public:
+  void bytes(const void* p, std::size_t n) {
+    const auto* b = static_cast<const unsigned char*>(p);
+    for (std::size_t k = 0; k < n; ++k) h_ = (h_ ^ b[k]) * 0x100000001b3ULL;
+  }
+  template <class T>
+  void value(T v) {
+    bytes(&v, sizeof v);
+  }
+  void text(const std::string& s) {
+    value<std::uint64_t>(s.size());
+    bytes(s.data(), s.size());
+  }
+  void doubles(const double* p, std::size_t n) {
+    value<std::uint64_t>(n);
+    bytes(p, n * sizeof(double));
+  }
+  std::uint64_t get() const { return h_; }
+
+ private:
+  std::uint64_t h_ = 0xcbf29ce484222325ULL;
+};
+
+std::uint64_t checkpoint_digest(const Checkpoint& c) {
+  Digest d;
+  d.text(c.scenario_yaml);
+  d.text(c.integrator_kind);
+  d.value<std::int64_t>(c.threads);
+  d.value<std::uint64_t>(c.samples);
+  d.value<std::uint64_t>(c.frames);
+  d.value(c.steps);
+  d.value(c.rhs_evaluations);
+  d.value(c.wall_s);
+  d.value(c.state.t);
+  for (const Eigen::ArrayXd* a : {&c.state.x, &c.state.y, &c.state.vx, &c.state.vy, &c.state.omega})
+    d.doubles(a->data(), static_cast<std::size_t>(a->size()));
+  d.value<std::uint64_t>(c.contacts.size());
+  for (const Contact& k : c.contacts) {
+    d.value<std::uint32_t>(k.i);
+    d.value<std::uint32_t>(k.j);
+    d.value<std::uint64_t>(k.offset);
+  }
+  d.doubles(c.history.data(), c.history.size());
+  d.doubles(c.integrator_state.data(), c.integrator_state.size());
+  d.value<std::uint64_t>(c.series.size());
+  for (const SeriesPoint& p : c.series) {
+    d.value(p.t);
+    for (std::size_t v : {p.s.n_p, p.s.n_p2, p.s.n_aggregates, p.s.largest})
+      d.value<std::int64_t>(static_cast<std::int64_t>(v));
+  }
+  return d.get();
 }
 
-void write_checkpoint_file(const std::string& tmp, const Checkpoint& c) {
-  Id f = make(H5Fcreate(tmp.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT),
-              "cannot create the checkpoint file");
+// The checkpoint is made in memory (HDF5's core driver) and written out as
+// one image: a full disk fails a plain write, never HDF5 amid its file.
+// (In the earliest format: HDF5 1.10 gets the superblock checksum of a later
+// one wrong in the image; the digest covers what that would have.)
+std::vector<char> checkpoint_image(const std::string& name, const Checkpoint& c) {
+  const char* what = "setting up the file access";
+  Id fapl = make(H5Pcreate(H5P_FILE_ACCESS), what);
+  check_ok(H5Pset_fapl_core(fapl, 1 << 20, false), what);
+  Id f = make(H5Fcreate(name.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl),
+              "cannot create the checkpoint in memory");
   write_attr_str(f, "format", "coagulum checkpoint");
-  write_attr_i64(f, "format_version", 1);
+  write_attr_i64(f, "format_version", 2);
   write_attr_str(f, "version", COAGULUM_VERSION);
   write_attr_str(f, "integrator", c.integrator_kind);
   write_attr_i64(f, "threads", c.threads);
@@ -806,15 +976,16 @@ void write_checkpoint_file(const std::string& tmp, const Checkpoint& c) {
   write_attr_u64(f, "rhs_evaluations", c.rhs_evaluations);
   write_attr_f64(f, "wall_s", c.wall_s);
   write_attr_f64(f, "t", c.state.t);
+  write_attr_u64(f, "checksum", checkpoint_digest(c));
   write_string_dataset(f, "scenario_yaml", c.scenario_yaml);
 
   Id st = create_group(f, "state");
   const hsize_t n = c.state.size();
-  write_array(st, "x", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, {n}, c.state.x.data());
-  write_array(st, "y", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, {n}, c.state.y.data());
-  write_array(st, "vx", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, {n}, c.state.vx.data());
-  write_array(st, "vy", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, {n}, c.state.vy.data());
-  write_array(st, "omega", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, {n}, c.state.omega.data());
+  write_array(st, "x", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, {n}, c.state.x.data(), true);
+  write_array(st, "y", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, {n}, c.state.y.data(), true);
+  write_array(st, "vx", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, {n}, c.state.vx.data(), true);
+  write_array(st, "vy", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, {n}, c.state.vy.data(), true);
+  write_array(st, "omega", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, {n}, c.state.omega.data(), true);
 
   Id ct = create_group(f, "contacts");
   const hsize_t nc = c.contacts.size();
@@ -825,13 +996,13 @@ void write_checkpoint_file(const std::string& tmp, const Checkpoint& c) {
     pairs.push_back(k.j);
     offsets.push_back(k.offset);
   }
-  write_array(ct, "pairs", H5T_STD_U32LE, H5T_NATIVE_UINT32, {nc, 2}, pairs.data());
-  write_array(ct, "offset", H5T_STD_U64LE, H5T_NATIVE_UINT64, {nc}, offsets.data());
+  write_array(ct, "pairs", H5T_STD_U32LE, H5T_NATIVE_UINT32, {nc, 2}, pairs.data(), true);
+  write_array(ct, "offset", H5T_STD_U64LE, H5T_NATIVE_UINT64, {nc}, offsets.data(), true);
   write_array(ct, "history", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, {c.history.size()},
-              c.history.data());
+              c.history.data(), true);
 
   write_array(f, "integrator_state", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, {c.integrator_state.size()},
-              c.integrator_state.data());
+              c.integrator_state.data(), true);
 
   Id se = create_group(f, "series");
   const hsize_t ns = c.series.size();
@@ -844,14 +1015,39 @@ void write_checkpoint_file(const std::string& tmp, const Checkpoint& c) {
     v[2].push_back(static_cast<std::int64_t>(p.s.n_aggregates));
     v[3].push_back(static_cast<std::int64_t>(p.s.largest));
   }
-  write_array(se, "time", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, {ns}, t.data());
+  write_array(se, "time", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, {ns}, t.data(), true);
   for (int k = 0; k < 4; ++k)
-    write_array(se, kObservables[k], H5T_STD_I64LE, H5T_NATIVE_INT64, {ns}, v[k].data());
+    write_array(se, kObservables[k], H5T_STD_I64LE, H5T_NATIVE_INT64, {ns}, v[k].data(), true);
   st.reset();
   ct.reset();
   se.reset();
-  const hid_t fid = f.release();
-  check_ok(H5Fclose(fid), "closing the checkpoint file");
+  check_ok(H5Fflush(f, H5F_SCOPE_LOCAL), "flushing the checkpoint in memory");
+  const ssize_t size = H5Fget_file_image(f, nullptr, 0);
+  if (size <= 0) throw H5Failure(fmt::format("the checkpoint image: {}", hdf5_reason()));
+  std::vector<char> image(static_cast<std::size_t>(size));
+  if (H5Fget_file_image(f, image.data(), image.size()) != size)
+    throw H5Failure(fmt::format("the checkpoint image: {}", hdf5_reason()));
+  return image;
+}
+
+void write_synced(const std::string& path, const std::vector<char>& bytes) {
+  const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0666);
+  if (fd < 0) throw H5Failure(fmt::format("creating {}: {}", path, std::strerror(errno)));
+  std::size_t done = 0;
+  while (done < bytes.size()) {
+    const ssize_t r = ::write(fd, bytes.data() + done, bytes.size() - done);
+    if (r < 0 && errno == EINTR) continue;
+    if (r <= 0) {
+      const int e = r < 0 ? errno : ENOSPC;
+      ::close(fd);
+      throw H5Failure(fmt::format("writing {}: {}", path, std::strerror(e)));
+    }
+    done += static_cast<std::size_t>(r);
+  }
+  const int r = ::fsync(fd);
+  const int e = errno;
+  if (::close(fd) != 0 || r != 0)
+    throw H5Failure(fmt::format("syncing {}: {}", path, std::strerror(r != 0 ? e : errno)));
 }
 
 }  // namespace
@@ -862,8 +1058,7 @@ void write_checkpoint(const std::string& path, const Checkpoint& c) {
   try {
     std::error_code ec;
     std::filesystem::remove(tmp, ec);
-    write_checkpoint_file(tmp, c);
-    sync_file(tmp);
+    write_synced(tmp, checkpoint_image(tmp, c));
     if (std::rename(tmp.c_str(), path.c_str()) != 0)
       throw H5Failure(fmt::format("renaming {} to {}: {}", tmp, path, std::strerror(errno)));
     // The rename itself is durable once the directory is synced.
@@ -883,13 +1078,16 @@ void write_checkpoint(const std::string& path, const Checkpoint& c) {
 Checkpoint read_checkpoint(const std::string& path) {
   quiet_hdf5();
   Checkpoint c;
+  bool known = false;  // a checkpoint of a known format: a failure from here on is damage
   try {
     if (!std::filesystem::exists(path)) throw H5Failure("no such file");
     Id f = make(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), "cannot open the checkpoint");
     if (H5Aexists(f, "format") <= 0 || read_attr_strs(f, "format").at(0) != "coagulum checkpoint")
       throw H5Failure("not a coagulum checkpoint");
     const auto fv = read_attr_scalar<std::int64_t>(f, "format_version", H5T_NATIVE_INT64);
-    if (fv != 1) throw H5Failure(fmt::format("checkpoint format {} is not known here", fv));
+    if (fv != 1 && fv != 2)
+      throw H5Failure(fmt::format("checkpoint format {} is not known here", fv));
+    known = true;
     c.integrator_kind = read_attr_strs(f, "integrator").at(0);
     c.threads = static_cast<int>(read_attr_scalar<std::int64_t>(f, "threads", H5T_NATIVE_INT64));
     c.samples = read_attr_scalar<std::uint64_t>(f, "samples", H5T_NATIVE_UINT64);
@@ -936,10 +1134,16 @@ Checkpoint read_checkpoint(const std::string& path) {
       p.s.largest = static_cast<std::size_t>(v[3].at(k));
       c.series.push_back(p);
     }
+    if (fv >= 2 &&
+        read_attr_scalar<std::uint64_t>(f, "checksum", H5T_NATIVE_UINT64) != checkpoint_digest(c))
+      throw H5Failure("its checksum does not match its contents");
   } catch (const H5Failure& e) {
-    throw Error(fmt::format("{}: {}", path, e.what()));
+    // HDF5 reports a failed checksum (metadata or Fletcher32) in its words.
+    const bool damaged = known || std::string(e.what()).find("checksum") != std::string::npos;
+    throw Error(
+        fmt::format("{}: {}{}", path, damaged ? "the checkpoint is damaged: " : "", e.what()));
   } catch (const std::out_of_range&) {
-    throw Error(fmt::format("{}: the checkpoint is incomplete", path));
+    throw Error(fmt::format("{}: the checkpoint is damaged: incomplete", path));
   }
   return c;
 }

@@ -15,14 +15,16 @@
 //   /observables/{n_p, n_p2, n_aggregates, largest_aggregate}
 //                              step, time, value int64 [T]
 //   /parameters                scenario_yaml (the resolved scenario), version (strings);
-//                              attrs samples, frames: how many observable samples and
-//                              particle frames are complete on disk
+//                              committed int64 [2]: how many observable samples and
+//                              particle frames are complete on disk; attrs samples,
+//                              frames: the same, written when the file is closed
 //
 // Every series is an extensible chunked dataset, appended sample by sample; the
 // file is flushed after each sample and only then are the counts in
 // /parameters raised, so a writer killed at any moment leaves a file that reads
 // back up to its last complete sample (the reader takes the smaller of the
-// counts and the dataset extents).
+// counts and the dataset extents). The file is written in SWMR mode: readers
+// may open it while it is written (TrajectoryReader does so always).
 #include <Eigen/Core>
 #include <cstdint>
 #include <memory>

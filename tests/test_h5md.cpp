@@ -8,12 +8,16 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <array>
 #include <atomic>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <utility>
 
 #include "framework/error.hpp"
 #include "framework/h5md.hpp"
@@ -115,6 +119,80 @@ void check_samples(const TrajectoryReader& r, std::size_t n) {
   }
 }
 
+bool have_h5py() { return std::system("/usr/bin/python3 -c 'import h5py' >/dev/null 2>&1") == 0; }
+
+// Runs f in a child process whose files may grow to `file_limit` bytes
+// (RLIMIT_FSIZE: writes past it fail with EFBIG, as on a full disk with
+// ENOSPC). The child ends through exit(), so that the exit handlers of the
+// libraries run as in the program; f returns its exit status and fills in
+// a message. Returns the wait status and the message.
+template <class F>
+std::pair<int, std::string> in_child(rlim_t file_limit, F&& f) {
+  int fds[2];
+  REQUIRE(::pipe(fds) == 0);
+  std::fflush(nullptr);
+  const pid_t child = ::fork();
+  REQUIRE(child >= 0);
+  if (child == 0) {
+    ::close(fds[0]);
+    ::signal(SIGXFSZ, SIG_IGN);
+    rlimit lim{file_limit, file_limit};
+    if (::setrlimit(RLIMIT_FSIZE, &lim) != 0) ::_exit(4);
+    std::string message;
+    const int code = f(message);
+    if (::write(fds[1], message.data(), message.size()) < 0) ::_exit(5);
+    ::close(fds[1]);
+    std::exit(code);
+  }
+  ::close(fds[1]);
+  std::string message;
+  std::array<char, 4096> buf{};
+  for (ssize_t got; (got = ::read(fds[0], buf.data(), buf.size())) > 0;)
+    message.append(buf.data(), static_cast<std::size_t>(got));
+  ::close(fds[0]);
+  int status = 0;
+  ::waitpid(child, &status, 0);
+  return {status, message};
+}
+
+Checkpoint sample_checkpoint(std::size_t n) {
+  Checkpoint c;
+  c.scenario_yaml = "scenario: checksummed\nrun: {t_end: 2}\n";
+  c.integrator_kind = "verlet";
+  c.samples = 3;
+  c.frames = 3;
+  c.steps = 77;
+  c.state = synthetic_state(n, 5);
+  c.state.t = 1.2345678901234567e-7;
+  for (std::size_t i = 0; i < n; ++i) c.state.omega[static_cast<Eigen::Index>(i)] = 0.5 + 1e-3 * i;
+  c.contacts = {{0, 1, 0}};
+  c.history = {0.25, -0.5};
+  c.integrator_state = {3, 1, 4, 1, 5};
+  for (std::size_t k = 0; k < 3; ++k)
+    c.series.push_back({1e-9 * static_cast<double>(k), synthetic_stats(k)});
+  return c;
+}
+
+std::string read_bytes(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+// Changes one byte of the first occurrence of `pattern` in the file.
+void damage(const std::string& path, const std::string& pattern, std::size_t at) {
+  std::string bytes = read_bytes(path);
+  const auto p = bytes.find(pattern);
+  REQUIRE(p != std::string::npos);
+  REQUIRE(bytes.find(pattern, p + 1) == std::string::npos);
+  bytes[p + at] = static_cast<char>(bytes[p + at] ^ 0x5a);
+  std::ofstream(path, std::ios::binary | std::ios::trunc) << bytes;
+}
+std::string bytes_of(double v) {
+  char b[sizeof v];
+  std::memcpy(b, &v, sizeof v);
+  return std::string(b, sizeof v);
+}
+
 }  // namespace
 
 TEST_CASE("a trajectory reads back exactly what was written - x wrapped into the box") {
@@ -180,6 +258,8 @@ for o in ['n_p', 'n_p2', 'n_aggregates', 'largest_aggregate']:
 assert list(f['observables/n_p/value'][()]) == [0, 2, 4]
 assert f['parameters/scenario_yaml'].asstr()[()].startswith('scenario: synthetic')
 assert f['parameters'].attrs['samples'] == 3
+assert list(f['parameters/committed'][()]) == [3, 3]
+assert pos['value'].fletcher32 and f['particles/all/aggregate/value'].fletcher32
 print('ok')
 )";
   CHECK(std::system(("/usr/bin/python3 " + script + " " + path).c_str()) == 0);
@@ -272,7 +352,8 @@ TEST_CASE("a writer killed at any moment leaves a file readable up to its last s
     check_samples(r, n);
     if (trial == 0 && std::system("/usr/bin/python3 -c 'import h5py' >/dev/null 2>&1") == 0) {
       const std::string cmd =
-          "/usr/bin/python3 -c \"import sys, h5py; f = h5py.File(sys.argv[1], 'r'); "
+          "/usr/bin/python3 -c \"import sys, h5py; "
+          "f = h5py.File(sys.argv[1], 'r', libver='latest', swmr=True); "
           "v = f['particles/all/position/value'][:]; "
           "sys.exit(0 if v.shape[0] >= int(sys.argv[2]) else 1)\" " +
           path + " " + std::to_string(reported);
@@ -401,4 +482,243 @@ TEST_CASE("a checkpoint reads back bit for bit and replaces the old one whole") 
                        Error);
   CHECK_THROWS_WITH_AS(write_checkpoint(dir.sub("missing/checkpoint.h5"), c),
                        doctest::Contains("checkpoint"), Error);
+}
+
+TEST_CASE("a full disk while the trajectory is created ends in an error - not a crash at exit") {
+  // Limits that stop the file at its creation, amid its groups and datasets,
+  // and at the reservation for the first samples.
+  for (const rlim_t limit : {rlim_t{600}, rlim_t{1500}, rlim_t{6000}, rlim_t{60000}}) {
+    TempDir dir;
+    const std::string path = dir.sub("trajectory.h5");
+    const auto [status, what] = in_child(limit, [&](std::string& message) {
+      try {
+        TrajectoryWriter w(path, header(2000));
+        message = "created";
+        return 0;
+      } catch (const Error& e) {
+        message = e.what();
+        return 1;
+      }
+    });
+    INFO("limit ", limit, ": ", what);
+    REQUIRE(WIFEXITED(status));
+    CHECK(WEXITSTATUS(status) == 1);
+    CHECK(what.find(path) != std::string::npos);
+    CHECK(what.find("File too large") != std::string::npos);
+    CHECK_FALSE(fs::exists(path));  // nothing half-made is left behind
+  }
+}
+
+TEST_CASE("a full disk while a checkpoint is written ends in an error - the old one stays") {
+  TempDir dir;
+  const std::string path = dir.sub("checkpoint.h5");
+  write_checkpoint(path, sample_checkpoint(5));
+  for (const rlim_t limit : {rlim_t{0}, rlim_t{700}, rlim_t{5000}, rlim_t{100000}}) {
+    const auto [status, what] = in_child(limit, [&](std::string& message) {
+      try {
+        write_checkpoint(path, sample_checkpoint(4000));
+        message = "written";
+        return 0;
+      } catch (const Error& e) {
+        message = e.what();
+        return 1;
+      }
+    });
+    INFO("limit ", limit, ": ", what);
+    REQUIRE(WIFEXITED(status));
+    CHECK(WEXITSTATUS(status) == 1);
+    CHECK(what.find(path) != std::string::npos);
+    CHECK(what.find("File too large") != std::string::npos);
+    CHECK_FALSE(fs::exists(path + ".tmp"));
+    CHECK(read_checkpoint(path).state.size() == 5);
+  }
+}
+
+TEST_CASE("the program stops on a full disk with status 1 and a message - not a signal") {
+  // The shell ignores SIGXFSZ and limits the file size (ulimit -f, in blocks
+  // of 512 bytes) for the program it runs.
+  for (const int blocks : {1, 8, 64}) {
+    TempDir dir;
+    const std::string cmd = "trap '' XFSZ; ulimit -f " + std::to_string(blocks) + "; exec " +
+                            COAGULUM_EXE + " run -q --out " + dir.sub("pair") + " 2>&1";
+    std::unique_ptr<FILE, int (*)(FILE*)> p(::popen(cmd.c_str(), "r"), ::pclose);
+    std::string out;
+    std::array<char, 4096> buf{};
+    while (std::fgets(buf.data(), buf.size(), p.get())) out += buf.data();
+    const int status = ::pclose(p.release());
+    INFO(blocks, " blocks: ", out);
+    REQUIRE(WIFEXITED(status));
+    CHECK(WEXITSTATUS(status) == 1);
+    CHECK(out.find("File too large") != std::string::npos);
+  }
+}
+
+TEST_CASE("a damaged checkpoint is refused - positions - scenario - attributes") {
+  TempDir dir;
+  const std::string path = dir.sub("checkpoint.h5");
+  const Checkpoint c = sample_checkpoint(7);
+  struct Damage {
+    const char* where;
+    std::string pattern;
+  };
+  const Damage cases[] = {{"a position", bytes_of(c.state.x[3])},
+                          {"a spin", bytes_of(c.state.omega[6])},
+                          {"the scenario", "checksummed"},
+                          {"the time", bytes_of(c.state.t)}};
+  for (const auto& d : cases) {
+    INFO(d.where);
+    write_checkpoint(path, c);
+    REQUIRE(read_checkpoint(path).state.x[3] == c.state.x[3]);
+    damage(path, d.pattern, 2);
+    CHECK_THROWS_WITH_AS(read_checkpoint(path), doctest::Contains(path.c_str()), Error);
+    CHECK_THROWS_WITH_AS(read_checkpoint(path), doctest::Contains("damaged"), Error);
+  }
+}
+
+TEST_CASE("a trajectory being written reads back its committed samples - TrajectoryReader - h5py") {
+  // The writer commits samples in step with the reader first, then as fast
+  // as it can while the reader opens the file again and again.
+  TempDir dir;
+  const std::string path = dir.sub("trajectory.h5");
+  const std::size_t n = 40, in_step = 4, free_running = 300;
+  const std::string script = dir.sub("follow.py");
+  std::ofstream(script) << R"(import sys, h5py, numpy as np
+f = h5py.File(sys.argv[1], 'r', libver='latest', swmr=True)
+samples, frames = (int(v) for v in f['parameters/committed'][()])
+assert samples >= int(sys.argv[2]) and frames == samples, (samples, frames)
+pos = f['particles/all/position']
+assert pos['value'].shape[0] >= frames
+assert (pos['time'][:frames] == 1e-9 * np.arange(frames)).all()
+assert (pos['step'][:frames] == 10 * np.arange(frames)).all()
+assert (f['particles/all/velocity/value'][:frames, 3, 0] == 1e-3 * np.arange(frames) + 3).all()
+assert (f['observables/n_p/value'][:samples] == 2 * np.arange(samples)).all()
+print('ok')
+)";
+  const bool h5py = have_h5py();
+  int report[2], ack[2];
+  REQUIRE(::pipe(report) == 0);
+  REQUIRE(::pipe(ack) == 0);
+  std::fflush(nullptr);
+  const pid_t child = ::fork();
+  REQUIRE(child >= 0);
+  if (child == 0) {
+    ::close(report[0]);
+    ::close(ack[1]);
+    try {
+      TrajectoryWriter w(path, header(n));
+      for (std::size_t k = 0; k < in_step + free_running; ++k) {
+        write_sample(w, n, k);
+        const auto done = static_cast<std::uint32_t>(k + 1);
+        if (::write(report[1], &done, sizeof done) != sizeof done) ::_exit(3);
+        char go = 0;
+        if (k < in_step && ::read(ack[0], &go, 1) != 1) ::_exit(3);
+      }
+      w.close();
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "writer: %s\n", e.what());
+      ::_exit(2);
+    }
+    ::_exit(0);
+  }
+  ::close(report[1]);
+  ::close(ack[0]);
+  std::uint32_t reported = 0;
+  for (std::size_t k = 0; k < in_step; ++k) {
+    REQUIRE(::read(report[0], &reported, sizeof reported) == sizeof reported);
+    {
+      TrajectoryReader r(path);
+      CHECK(r.samples() == reported);
+      CHECK(r.frames() == reported);
+      CHECK(r.scenario_yaml() == header(n).scenario_yaml);
+      check_samples(r, n);
+    }
+    if (h5py)
+      CHECK(std::system(("/usr/bin/python3 " + script + " " + path + " " + std::to_string(reported))
+                            .c_str()) == 0);
+    REQUIRE(::write(ack[1], "g", 1) == 1);
+  }
+  int opened = 0;
+  for (std::uint32_t got = 0; ::read(report[0], &got, sizeof got) == sizeof got;) {
+    reported = got;
+    if (got % 25 != 0) continue;
+    TrajectoryReader r(path);
+    CHECK(r.samples() >= got);
+    check_samples(r, n);
+    ++opened;
+  }
+  int status = 0;
+  ::waitpid(child, &status, 0);
+  ::close(report[0]);
+  ::close(ack[1]);
+  REQUIRE(WIFEXITED(status));
+  CHECK(WEXITSTATUS(status) == 0);
+  CHECK(opened > 0);
+  TrajectoryReader r(path);
+  CHECK(r.samples() == in_step + free_running);
+  check_samples(r, n);
+}
+
+TEST_CASE("a trajectory left by a killed writer continues with reopen") {
+  TempDir dir;
+  const std::string path = dir.sub("trajectory.h5");
+  const std::size_t n = 6;
+  std::fflush(nullptr);
+  const pid_t child = ::fork();
+  REQUIRE(child >= 0);
+  if (child == 0) {
+    try {
+      TrajectoryWriter w(path, header(n));
+      for (std::size_t k = 0; k < 5; ++k) write_sample(w, n, k);
+      ::kill(::getpid(), SIGKILL);
+    } catch (...) {
+    }
+    ::_exit(2);
+  }
+  int status = 0;
+  ::waitpid(child, &status, 0);
+  REQUIRE(WIFSIGNALED(status));
+  {
+    auto w = TrajectoryWriter::reopen(path, 3, 3);
+    write_sample(*w, n, 3);
+    w->close();
+  }
+  TrajectoryReader r(path);
+  CHECK(r.samples() == 4);
+  check_samples(r, n);
+  if (have_h5py()) {  // closed again: plain readers open it too
+    const std::string cmd =
+        "/usr/bin/python3 -c \"import sys, h5py; f = h5py.File(sys.argv[1], 'r'); "
+        "sys.exit(0 if f['parameters'].attrs['samples'] == 4 else 1)\" " +
+        path;
+    CHECK(std::system(cmd.c_str()) == 0);
+  }
+}
+
+TEST_CASE("a damaged particle frame of a trajectory is refused") {
+  TempDir dir;
+  const std::string path = dir.sub("trajectory.h5");
+  const std::size_t n = 5;
+  {
+    TrajectoryWriter w(path, header(n));
+    for (std::size_t k = 0; k < 3; ++k) write_sample(w, n, k);
+  }
+  damage(path, bytes_of(synthetic_state(n, 1).vx[2]), 3);
+  TrajectoryReader r(path);
+  Eigen::ArrayXd x, y;
+  r.velocities(0, x, y);
+  CHECK_THROWS_WITH_AS(r.velocities(1, x, y), doctest::Contains("Fletcher32"), Error);
+}
+
+TEST_CASE("a trajectory being written cannot be replaced or continued by a second writer") {
+  TempDir dir;
+  const std::string path = dir.sub("trajectory.h5");
+  TrajectoryWriter w(path, header(3));
+  write_sample(w, 3, 0);
+  CHECK_THROWS_WITH_AS(TrajectoryWriter(path, header(3)), doctest::Contains(path.c_str()), Error);
+  CHECK_THROWS_AS(TrajectoryWriter::reopen(path, 1, 1), Error);
+  write_sample(w, 3, 1);
+  w.close();
+  TrajectoryReader r(path);
+  CHECK(r.samples() == 2);
+  check_samples(r, 3);
 }
