@@ -520,10 +520,12 @@ TrajectoryWriter::TrajectoryWriter(const std::string& path, const TrajectoryHead
   m.n = h.particles;
   m.periodic = h.periodic_x;
   m.Lx = h.Lx;
+  bool made = !std::filesystem::exists(path);  // the file here is this writer's to remove
   try {
     m.lock(path, true);
     m.file = make(H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, latest_format()),
                   "cannot create the trajectory file");
+    made = true;
     m.reserve_space();  // before HDF5 writes anything
     {
       Id g = create_group(m.file, "h5md");
@@ -565,7 +567,7 @@ TrajectoryWriter::TrajectoryWriter(const std::string& path, const TrajectoryHead
     m.start_swmr();
   } catch (const H5Failure& e) {
     // What there is of the file is of no use: it goes, and so does the lock.
-    const bool mine = m.fd >= 0;
+    const bool mine = made && m.fd >= 0;
     m.close_objects();
     m.file.reset();
     impl_.reset();
