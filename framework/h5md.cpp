@@ -55,6 +55,9 @@ void quiet_hdf5() {
   static const bool once = [] {
     H5dont_atexit();
     H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+    // A file that names a filter HDF5 lacks would have it load a library from
+    // HDF5_PLUGIN_PATH: data never runs code here (README, Security).
+    H5PLset_loading_state(0);
     return true;
   }();
   (void)once;

@@ -317,14 +317,17 @@ TEST_CASE("--resume refuses a trajectory of another run") {
     CHECK(r.run_id().size() == 32);
     CHECK(r.run_id() != read_checkpoint(dir.sub("a/checkpoint.h5")).run_id);
   }
-  // Files of an earlier version carry no run id: they resume when their
+  // Files of an earlier version (checkpoint format 1) carry no run id: they resume when their
   // scenarios agree, and are refused, naming the key, when they do not.
   auto strip = [&](const std::string& d) {
+    // A killed run leaves its trajectory marked as open for writing.
+    REQUIRE(std::system(("h5clear -s " + d + "/trajectory.h5").c_str()) == 0);
     python("import h5py; f = h5py.File('" + d +
            "/trajectory.h5', 'r+'); "
            "del f['parameters'].attrs['run_id']; f.close(); "
            "g = h5py.File('" +
-           d + "/checkpoint.h5', 'r+'); del g.attrs['run_id']; g.close()");
+           d + "/checkpoint.h5', 'r+'); del g.attrs['run_id']; del g.attrs['checksum']; "
+           "g.attrs.modify('format_version', 1); g.close()");
   };
   run_and_kill(tiny(), options(dir.sub("old")), 9);
   run_and_kill(tiny(), options(dir.sub("old_mixed")), 9);
@@ -502,11 +505,11 @@ TEST_CASE("output directory paths that cannot be used are errors naming the path
 
 TEST_CASE("a run is complete only when it reaches run.t_end") {
   TempDir dir;
-  // A t_end far below sample_dt still ends with a sample at t_end.
-  const RunResult r = run_scenario(tiny({"run.t_end=1e-20"}), options(dir.sub("short")));
+  // A t_end off the sample grid (sample_dt = 2 ns) ends with a sample at t_end.
+  const RunResult r = run_scenario(tiny({"run.t_end=5e-9"}), options(dir.sub("short")));
   CHECK(r.complete);
-  CHECK(std::get<double>(find_entry(r.summary, "t_reached")->value) == 1e-20);
-  CHECK(std::get<std::int64_t>(find_entry(r.summary, "samples")->value) == 2);
+  CHECK(std::get<double>(find_entry(r.summary, "t_reached")->value) == 5e-9);
+  CHECK(std::get<std::int64_t>(find_entry(r.summary, "samples")->value) == 4);
   // A finished run resumed with an earlier t_end on the same sample count
   // has gone past it: refused, not reported complete.
   run_scenario(tiny(), options(dir.sub("done")));
