@@ -7,6 +7,10 @@
 #include <cmath>
 #ifdef _OPENMP
 #include <omp.h>
+#else
+// Built without OpenMP (COAGULUM_OPENMP=OFF) the parallel regions are one thread's.
+static int omp_get_thread_num() { return 0; }
+static int omp_get_num_threads() { return 1; }
 #endif
 
 #include "framework/error.hpp"
