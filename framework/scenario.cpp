@@ -1,6 +1,7 @@
 #include "framework/scenario.hpp"
 
 #include <fmt/format.h>
+#include <yaml-cpp/eventhandler.h>
 
 #include <algorithm>
 #include <charconv>
@@ -307,6 +308,32 @@ void apply_override(YAML::Node& root, const std::string& o) {
   cur[keys.back()] = value;
 }
 
+// Where each document of a YAML text starts, and where its root node is.
+struct DocumentMarks : YAML::EventHandler {
+  std::vector<YAML::Mark> starts, roots;
+  void OnDocumentStart(const YAML::Mark& m) override { starts.push_back(m); }
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark& m, YAML::anchor_t) override { node(m); }
+  void OnAlias(const YAML::Mark& m, YAML::anchor_t) override { node(m); }
+  void OnScalar(const YAML::Mark& m, const std::string&, YAML::anchor_t,
+                const std::string&) override {
+    node(m);
+  }
+  void OnSequenceStart(const YAML::Mark& m, const std::string&, YAML::anchor_t,
+                       YAML::EmitterStyle::value) override {
+    node(m);
+  }
+  void OnSequenceEnd() override {}
+  void OnMapStart(const YAML::Mark& m, const std::string&, YAML::anchor_t,
+                  YAML::EmitterStyle::value) override {
+    node(m);
+  }
+  void OnMapEnd() override {}
+  void node(const YAML::Mark& m) {
+    if (roots.size() < starts.size()) roots.push_back(m);
+  }
+};
+
 template <class Base>
 void construct(const PluginInfo& info, const Params& p, const Medium& m) {
   (void)Registry::global().make<Base>(info.name, p, m);
@@ -358,20 +385,33 @@ Scenario load_scenario(const std::string& path, const std::vector<std::string>& 
 
 Scenario parse_scenario(const std::string& text, const std::string& source,
                         const std::vector<std::string>& overrides) {
-  std::vector<YAML::Node> docs;
+  // The documents are counted on the parser's events, not with YAML::LoadAll:
+  // yaml-cpp 0.7's LoadAll never returns on a token that no document can start
+  // with (`[],`), making an empty document of it again and again without
+  // consuming it.
+  DocumentMarks docs;
+  YAML::Node root;
   try {
-    docs = YAML::LoadAll(text);
+    std::istringstream in(text);
+    YAML::Parser parser(in);
+    while (parser.HandleNextDocument(docs)) {
+      const auto& s = docs.starts;
+      if (s.size() > 1 && s.back().pos == s[s.size() - 2].pos)
+        throw Error(fmt::format("{}:{}:{}: YAML syntax error: unexpected '{}'", source,
+                                s.back().line + 1, s.back().column + 1,
+                                text.at(static_cast<std::size_t>(s.back().pos))));
+    }
+    root = YAML::Load(text);
   } catch (const YAML::ParserException& e) {
     throw Error(fmt::format("{}:{}:{}: YAML syntax error: {}", source, e.mark.line + 1,
                             e.mark.column + 1, e.msg));
   }
-  if (docs.size() > 1) {
-    const YAML::Mark m = docs[1].Mark();
+  if (docs.starts.size() > 1) {
+    const YAML::Mark m = docs.roots[1];
     throw Error(fmt::format("{}{}: expected one YAML document, found {} (separated by '---')",
                             source, m.is_null() ? "" : fmt::format(":{}", m.line + 1),
-                            docs.size()));
+                            docs.starts.size()));
   }
-  YAML::Node root = docs.empty() ? YAML::Node() : docs[0];
   if (!root.IsMap())
     throw Error(fmt::format("{}: expected a mapping of sections at the top, got {}{}", source,
                             node_type(root), root.IsNull() ? " (is the file empty?)" : ""));
