@@ -26,7 +26,7 @@ namespace {
 // From this many particles on, the per-particle updates run on the scene's
 // OpenMP threads (as its force loop does), so that no thread idles between
 // force evaluations.
-constexpr std::size_t kParallel = 512;
+[[maybe_unused]] constexpr std::size_t kParallel = 512;  // used by OpenMP pragmas only
 
 class Verlet final : public Integrator {
  public:
