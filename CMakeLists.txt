@@ -13,9 +13,20 @@ option(COAGULUM_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanit
 option(COAGULUM_OPENMP "Use OpenMP" ON)
 option(COAGULUM_TESTS "Build the tests" ON)
 option(COAGULUM_BENCH "Build the benchmark harness (bench/)" ON)
+option(COAGULUM_FUZZ "Build the libFuzzer targets (tests/fuzz/; clang only)" OFF)
 
 if(COAGULUM_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+if(COAGULUM_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "COAGULUM_FUZZ needs clang's libFuzzer: configure with "
+                        "-DCMAKE_CXX_COMPILER=clang++-14 -DCMAKE_C_COMPILER=clang-14")
+  endif()
+  # The whole core instrumented for coverage; the fuzz targets link libFuzzer.
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
+                      -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
 endif()
 add_compile_options(-Wall -Wextra -Wpedantic -Wno-missing-field-initializers)
@@ -91,4 +102,10 @@ if(COAGULUM_TESTS)
     add_dependencies(${name} example_force duplicate_vdw coagulum)
     doctest_discover_tests(${name} WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
   endforeach()
+endif()
+
+# The fuzz targets: libFuzzer executables (COAGULUM_FUZZ), and with the tests a
+# replay of every corpus input through each target.
+if(COAGULUM_FUZZ OR COAGULUM_TESTS)
+  add_subdirectory(tests/fuzz)
 endif()

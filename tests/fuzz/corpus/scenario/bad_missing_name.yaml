@@ -1,0 +1,3 @@
+# The scenario's name is required.
+domain: { kind: free }
+interactions: { vdw: {} }

@@ -1,0 +1,4 @@
+# A section left empty.
+scenario: null_domain
+domain:
+interactions: { vdw: {} }
