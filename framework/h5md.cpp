@@ -270,6 +270,11 @@ struct Series {
     s.step = open_dataset(g, "step");
     s.time = open_dataset(g, "time");
     s.value = open_dataset(g, "value");
+    // One dimension each: length() reads their first.
+    if (extent(s.step).size() != 1)
+      throw H5Failure(fmt::format("{}/step: expected a series", name));
+    if (extent(s.time).size() != 1)
+      throw H5Failure(fmt::format("{}/time: expected a series", name));
     const auto dims = extent(s.value);
     if (dims.empty()) throw H5Failure(fmt::format("{}/value: expected a series", name));
     s.inner.assign(dims.begin() + 1, dims.end());

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "framework/error.hpp"
+#include "framework/h5md.hpp"
 #include "framework/scenario.hpp"
 #include "tests/fuzz/fuzz.hpp"
 
@@ -72,5 +73,15 @@ TEST_CASE("fuzz finding: a token that starts no document is a syntax error and n
       CHECK(std::string(e.what()).find("<text>:") == 0);
       CHECK(std::string(e.what()).find("YAML syntax error") != std::string::npos);
     }
+  }
+}
+
+TEST_CASE("fuzz finding: a trajectory series whose step is a scalar is rejected") {
+  const std::string path = std::string(COAGULUM_FUZZ_CORPUS) + "/trajectory/finding_scalar_step.h5";
+  try {
+    const coagulum::TrajectoryReader r(path);
+    FAIL("accepted");
+  } catch (const coagulum::Error& e) {
+    CHECK(std::string(e.what()) == path + ": n_p/step: expected a series");
   }
 }
