@@ -330,7 +330,18 @@ struct Series {
     return make(H5Dcreate2(g, name, file_type, space, H5P_DEFAULT, plist, H5P_DEFAULT), what);
   }
 
-  hsize_t length() const { return std::min({extent(step)[0], extent(time)[0], extent(value)[0]}); }
+  // No longer than the rows the file stores: a damaged extent must not make a
+  // reader allocate for samples that are not there (the data is unfiltered
+  // but for a checksum, so the rows stored fit in the bytes allocated).
+  hsize_t length() const {
+    return std::min({stored(step, {}), stored(time, {}), stored(value, inner)});
+  }
+  static hsize_t stored(hid_t d, const std::vector<hsize_t>& inner) {
+    Id type = make(H5Dget_type(d), "reading a dataset's type");
+    hsize_t row = H5Tget_size(type);
+    for (hsize_t x : inner) row *= std::max<hsize_t>(1, x);
+    return std::min(extent(d)[0], H5Dget_storage_size(d) / std::max<hsize_t>(1, row));
+  }
 
   static void put(hid_t d, hid_t mem_type, hsize_t k, const std::vector<hsize_t>& inner,
                   const void* data, const std::string& what) {

@@ -709,6 +709,40 @@ TEST_CASE("a damaged particle frame of a trajectory is refused") {
   CHECK_THROWS_WITH_AS(r.velocities(1, x, y), doctest::Contains("Fletcher32"), Error);
 }
 
+TEST_CASE(
+    "a trajectory whose extents and counts claim more samples than it stores reads what it holds") {
+  if (!have_h5py()) {
+    MESSAGE("no /usr/bin/python3 with h5py: skipped");
+    return;
+  }
+  TempDir dir;
+  const std::string path = dir.sub("trajectory.h5");
+  const std::size_t n = 5;
+  {
+    TrajectoryWriter w(path, header(n));
+    for (std::size_t k = 0; k < 4; ++k) write_sample(w, n, k);
+  }
+  // 2^40 samples claimed: reading them all would take 8 TB per series.
+  const std::string cmd =
+      "/usr/bin/python3 -c \"import sys, h5py; f = h5py.File(sys.argv[1], 'r+'); "
+      "big = 2**40; "
+      "gs = ['particles/all/' + g for g in ('position', 'velocity', 'aggregate')] + "
+      "['observables/' + g for g in ('n_p', 'n_p2', 'n_aggregates', 'largest_aggregate')]; "
+      "[f[g + '/' + d].resize(big, axis=0) for g in gs for d in ('step', 'time', 'value')]; "
+      "f['parameters/committed'][...] = [big, big]; "
+      "f['parameters'].attrs['samples'] = big; f['parameters'].attrs['frames'] = big; "
+      "f.close()\" " +
+      path;
+  REQUIRE(std::system(cmd.c_str()) == 0);
+  TrajectoryReader r(path);
+  CHECK(r.frames() == 4);
+  // The scalar series store whole chunks of 1024 samples: what lies past the
+  // fourth is the fill value, read without harm.
+  CHECK(r.samples() == 1024);
+  CHECK(r.frame_steps().size() == 4);
+  CHECK(r.observable("n_p").size() == 1024);
+}
+
 TEST_CASE("a trajectory being written cannot be replaced or continued by a second writer") {
   TempDir dir;
   const std::string path = dir.sub("trajectory.h5");

@@ -326,7 +326,8 @@ TEST_CASE("--resume refuses a trajectory of another run") {
            "/trajectory.h5', 'r+'); "
            "del f['parameters'].attrs['run_id']; f.close(); "
            "g = h5py.File('" +
-           d + "/checkpoint.h5', 'r+'); del g.attrs['run_id']; del g.attrs['checksum']; "
+           d +
+           "/checkpoint.h5', 'r+'); del g.attrs['run_id']; del g.attrs['checksum']; "
            "g.attrs.modify('format_version', 1); g.close()");
   };
   run_and_kill(tiny(), options(dir.sub("old")), 9);

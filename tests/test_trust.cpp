@@ -167,8 +167,10 @@ TEST_CASE("trust: sweep --dry-run loads nothing without consent - and consent re
   CHECK(fs::exists(f.d.path / "serial/results.csv"));
   CHECK(loaded(f.marker));
   // Under mpirun every rank parses the same command line, so every rank has the consent.
+  // (Open MPI's own allocations outlive MPI_Finalize: no leak check in a sanitizer build.)
   const std::string mpirun =
-      "OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 mpirun -np 2 --oversubscribe "
+      "ASAN_OPTIONS=detect_leaks=0 OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 "
+      "mpirun -np 2 --oversubscribe "
       "--bind-to none";
   r = f.run(fmt::format("-q sweep '{}' --out '{}'", sweep, f.d.sub("mpi_refused")), mpirun);
   CHECK(r.status != 0);
