@@ -18,6 +18,7 @@
 #include "framework/scenario.hpp"
 #include "framework/scene.hpp"
 #include "framework/sweep.hpp"
+#include "tests/cli.hpp"
 #include "tests/support.hpp"
 
 using namespace coagulum;
@@ -25,6 +26,9 @@ namespace fs = std::filesystem;
 using test::TempDir;
 
 namespace {
+
+using test::Cli;
+using test::cli;
 
 std::string quickstart() { return test::source_path("scenarios/quickstart.yaml"); }
 
@@ -40,24 +44,6 @@ std::string refusal(const std::vector<std::string>& sets) {
 
 bool contains(const std::string& s, const std::string& part) {
   return s.find(part) != std::string::npos;
-}
-
-struct Cli {
-  int status = -1;
-  std::string out;  // stdout and stderr
-};
-
-Cli cli(const std::string& args) {
-  const std::string cmd =
-      fmt::format("cd '{}' && '{}' {} 2>&1", COAGULUM_SOURCE_DIR, COAGULUM_EXE, args);
-  Cli r;
-  FILE* p = popen(cmd.c_str(), "r");
-  REQUIRE(p != nullptr);
-  char buf[4096];
-  for (std::size_t n; (n = std::fread(buf, 1, sizeof buf, p)) > 0;) r.out.append(buf, n);
-  const int st = pclose(p);
-  if (WIFEXITED(st)) r.status = WEXITSTATUS(st);
-  return r;
 }
 
 std::string write(const TempDir& d, const std::string& name, const std::string& text) {

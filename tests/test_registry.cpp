@@ -19,11 +19,15 @@
 
 #include "framework/error.hpp"
 #include "framework/registry.hpp"
+#include "tests/cli.hpp"
 #include "tests/support.hpp"
 
 using namespace coagulum;
 
 namespace {
+
+using test::Cli;
+using test::cli;
 
 const std::string example_lib = COAGULUM_EXAMPLE_PLUGIN;
 const std::string duplicate_lib = COAGULUM_DUPLICATE_PLUGIN;
@@ -63,24 +67,6 @@ void trust_everything() {
 Scenario example_scenario() {
   return load_scenario(test::source_path("tests/scenarios/example_plugin.yaml"),
                        {fmt::format("plugins=[{}]", example_lib)});
-}
-
-struct Cli {
-  int status = -1;
-  std::string out;
-};
-
-Cli cli(const std::string& args) {
-  const std::string cmd =
-      fmt::format("cd '{}' && '{}' {} 2>&1", COAGULUM_SOURCE_DIR, COAGULUM_EXE, args);
-  Cli r;
-  FILE* p = popen(cmd.c_str(), "r");
-  REQUIRE(p != nullptr);
-  char buf[4096];
-  for (std::size_t n; (n = std::fread(buf, 1, sizeof buf, p)) > 0;) r.out.append(buf, n);
-  const int st = pclose(p);
-  if (WIFEXITED(st)) r.status = WEXITSTATUS(st);
-  return r;
 }
 
 }  // namespace

@@ -21,6 +21,7 @@
 #include "framework/h5md.hpp"
 #include "framework/runner.hpp"
 #include "framework/scenario.hpp"
+#include "tests/run_support.hpp"
 #include "tests/support.hpp"
 
 using namespace coagulum;
@@ -28,65 +29,10 @@ namespace fs = std::filesystem;
 
 namespace {
 
+using test::options;
+using test::run_and_kill;
 using test::TempDir;
-
-// 57 particles in a 1.5 um x 0.75 um shear cell, all nine force plug-ins, a
-// weak double layer so that doublets (with sliding and rolling springs) form
-// within the 300 steps.
-const char* kTiny = R"(scenario: tiny_shear
-seed: 3
-material: { R_p: 50e-9, rho_p: 1050, E: 40e6, nu: 0.2, gamma: 3e-3 }
-fluid:    { eta_F: 1.0e-3, T: 298.15, eps_r: 78.5 }
-domain:   { kind: shear_cell_2d, L: 1.5e-6, phi: 0.40, G: 1.0e6, min_gap: 1e-9 }
-interactions:
-  vdw:                { A_H: 1.3e-20, h_cut: 30e-9 }
-  edl:                { psi0: -0.010, kappa_inv: 1e-9, h_cut: 30e-9 }
-  jkr_shifted:        {}
-  normal_dissipation: { alpha_f: 0.34 }
-  sliding:            { mu_f: 0.3 }
-  rolling:            { theta_crit: 0.01 }
-  hydration_wall:     { F0: 2e8, delta0: 3e-10 }
-  stokes_drag:        {}
-  fluid_torque:       {}
-integrator: { kind: verlet, dt: 1e-10 }
-run:      { t_end: 3e-8, sample_dt: 2e-9, checkpoint_every: 4 }
-)";
-
-Scenario tiny(const std::vector<std::string>& sets = {}) {
-  return parse_scenario(kTiny, "<tiny>", sets);
-}
-
-RunOptions options(const std::string& dir, bool resume = false) {
-  spdlog::set_level(spdlog::level::warn);
-  RunOptions o;
-  o.out_dir = dir;
-  o.resume = resume;
-  o.progress = false;
-  o.handle_signals = false;
-  return o;
-}
-
-// Runs in a child process that kills itself (SIGKILL: no clean-up of any
-// kind) right after sample `kill_after` is on disk.
-void run_and_kill(const Scenario& sc, const RunOptions& opt, std::size_t kill_after) {
-  const pid_t child = ::fork();
-  REQUIRE(child >= 0);
-  if (child == 0) {
-    RunOptions o = opt;
-    o.after_sample = [kill_after](std::size_t k) {
-      if (k == kill_after) ::raise(SIGKILL);
-    };
-    try {
-      run_scenario(sc, o);
-    } catch (...) {
-    }
-    ::_exit(3);  // not killed: the test fails below
-  }
-  int status = 0;
-  ::waitpid(child, &status, 0);
-  REQUIRE(WIFSIGNALED(status));
-  REQUIRE(WTERMSIG(status) == SIGKILL);
-}
+using test::tiny;
 
 // Every series of two trajectories, bit for bit.
 void check_same_trajectory(const std::string& a_path, const std::string& b_path) {

@@ -17,11 +17,15 @@
 #include <vector>
 
 #include "framework/error.hpp"
+#include "tests/cli.hpp"
 #include "tests/support.hpp"
 
 using namespace coagulum;
 
 namespace {
+
+using test::Cli;
+using test::cli;
 
 std::string bad_path(const std::string& file) {
   return test::source_path("tests/scenarios/bad/" + file);
@@ -145,24 +149,6 @@ void check_message(const BadFile& b, const std::string& msg) {
   if (b.line > 0) CHECK(msg.find(fmt::format("{}:{}:", b.file, b.line)) != std::string::npos);
   if (!b.path.empty()) CHECK(msg.find(fmt::format(": {}: ", b.path)) != std::string::npos);
   for (const auto& e : b.expected) CHECK(msg.find(e) != std::string::npos);
-}
-
-struct Cli {
-  int status = -1;  // exit status; -1 when the program did not exit normally
-  std::string out;  // stdout and stderr
-};
-
-Cli cli(const std::string& args) {
-  const std::string cmd =
-      fmt::format("cd '{}' && '{}' {} 2>&1", COAGULUM_SOURCE_DIR, COAGULUM_EXE, args);
-  Cli r;
-  FILE* p = popen(cmd.c_str(), "r");
-  REQUIRE(p != nullptr);
-  char buf[4096];
-  for (std::size_t n; (n = std::fread(buf, 1, sizeof buf, p)) > 0;) r.out.append(buf, n);
-  const int st = pclose(p);
-  if (WIFEXITED(st)) r.status = WEXITSTATUS(st);
-  return r;
 }
 
 bool contains(const std::string& s, const std::string& part) {
