@@ -8,10 +8,12 @@
 
 #include <algorithm>
 #include <cerrno>
+#include <chrono>
 #include <cmath>
 #include <cstring>
 #include <filesystem>
 #include <stdexcept>
+#include <thread>
 #include <utility>
 
 #include "framework/error.hpp"
@@ -640,7 +642,8 @@ std::unique_ptr<TrajectoryWriter> TrajectoryWriter::reopen(const std::string& pa
     for (auto* s : {&m->position, &m->velocity, &m->aggregate}) s->truncate(frames);
     for (auto& s : m->obs) s.truncate(samples);
     m->write_counts(samples, frames);
-    // The attributes count a finished file; they return when it is closed.
+    // The counts live in /parameters/committed now (attributes cannot change
+    // while SWMR readers follow the file).
     for (const char* a : {"samples", "frames"})
       if (H5Aexists(m->parameters, a) > 0)
         check_ok(H5Adelete(m->parameters, a), fmt::format("removing attribute {}", a));
@@ -733,27 +736,7 @@ void TrajectoryWriter::close() {
   m->release_space();
   const hid_t f = m->file.release();
   if (f < 0) return;
-  if (H5Fclose(f) < 0) {
-    if (!failed) throw Error(fmt::format("{}: closing: {}", path_, hdf5_reason()));
-    return;
-  }
-  if (failed) return;
-  // Attributes cannot change in SWMR mode: the counts of the finished file
-  // are written once it is closed, for readers that know only these. Readers
-  // may still have the file open (and HDF5's lock with it); our own lock
-  // keeps other writers out.
-  try {
-    Id fapl = latest_format();
-    check_ok(H5Pset_file_locking(fapl, false, true), "setting up the file access");
-    Id file = make(H5Fopen(path_.c_str(), H5F_ACC_RDWR, fapl), "reopening to record the counts");
-    Id p = open_group(file, "parameters");
-    write_attr_i64(p, "samples", static_cast<std::int64_t>(samples_));
-    write_attr_i64(p, "frames", static_cast<std::int64_t>(frames_));
-    p.reset();
-    if (H5Fclose(file.release()) < 0) throw H5Failure(fmt::format("closing: {}", hdf5_reason()));
-  } catch (const H5Failure& e) {
-    throw Error(fmt::format("{}: {}", path_, e.what()));
-  }
+  if (H5Fclose(f) < 0 && !failed) throw Error(fmt::format("{}: closing: {}", path_, hdf5_reason()));
 }
 
 // ---------------------------------------------------------------- reader
@@ -770,9 +753,16 @@ TrajectoryReader::TrajectoryReader(const std::string& path)
   Impl& m = *impl_;
   try {
     if (!std::filesystem::exists(path)) throw H5Failure("no such file");
-    // SWMR reading: the file may be open for writing by a run.
-    m.file = make(H5Fopen(path.c_str(), H5F_ACC_RDONLY | H5F_ACC_SWMR_READ, H5P_DEFAULT),
-                  "cannot open as an HDF5 trajectory");
+    // SWMR reading: the file may be open for writing by a run. A run that is
+    // just continuing it (--resume) holds it for a moment outside SWMR mode.
+    for (int tries = 1;; ++tries) {
+      const hid_t f = H5Fopen(path.c_str(), H5F_ACC_RDONLY | H5F_ACC_SWMR_READ, H5P_DEFAULT);
+      if (f >= 0 || tries == 20 || hdf5_reason().find("SWMR") == std::string::npos) {
+        m.file = make(f, "cannot open as an HDF5 trajectory");
+        break;
+      }
+      std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    }
     if (!exists(m.file, "particles") || !exists(m.file, "observables"))
       throw H5Failure("not an H5MD trajectory of coagulum (no /particles or /observables)");
     Id all = open_group(m.file, "particles/all");

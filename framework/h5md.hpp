@@ -16,8 +16,8 @@
 //                              step, time, value int64 [T]
 //   /parameters                scenario_yaml (the resolved scenario), version (strings);
 //                              committed int64 [2]: how many observable samples and
-//                              particle frames are complete on disk; attrs samples,
-//                              frames: the same, written when the file is closed;
+//                              particle frames are complete on disk (files of
+//                              earlier versions: attrs samples, frames);
 //                              attr run_id (string): the run that wrote the file
 //
 // Every series is an extensible chunked dataset, appended sample by sample; the

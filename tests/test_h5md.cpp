@@ -257,7 +257,7 @@ for o in ['n_p', 'n_p2', 'n_aggregates', 'largest_aggregate']:
     assert f['observables/' + o + '/value'].shape == (3,)
 assert list(f['observables/n_p/value'][()]) == [0, 2, 4]
 assert f['parameters/scenario_yaml'].asstr()[()].startswith('scenario: synthetic')
-assert f['parameters'].attrs['samples'] == 3
+assert 'samples' not in f['parameters'].attrs
 assert list(f['parameters/committed'][()]) == [3, 3]
 assert pos['value'].fletcher32 and f['particles/all/aggregate/value'].fletcher32
 print('ok')
@@ -688,7 +688,7 @@ TEST_CASE("a trajectory left by a killed writer continues with reopen") {
   if (have_h5py()) {  // closed again: plain readers open it too
     const std::string cmd =
         "/usr/bin/python3 -c \"import sys, h5py; f = h5py.File(sys.argv[1], 'r'); "
-        "sys.exit(0 if f['parameters'].attrs['samples'] == 4 else 1)\" " +
+        "sys.exit(0 if f['parameters/committed'][0] == 4 else 1)\" " +
         path;
     CHECK(std::system(cmd.c_str()) == 0);
   }
