@@ -8,12 +8,10 @@
 
 #include <algorithm>
 #include <cerrno>
-#include <chrono>
 #include <cmath>
 #include <cstring>
 #include <filesystem>
 #include <stdexcept>
-#include <thread>
 #include <utility>
 
 #include "framework/error.hpp"
@@ -753,16 +751,9 @@ TrajectoryReader::TrajectoryReader(const std::string& path)
   Impl& m = *impl_;
   try {
     if (!std::filesystem::exists(path)) throw H5Failure("no such file");
-    // SWMR reading: the file may be open for writing by a run. A run that is
-    // just continuing it (--resume) holds it for a moment outside SWMR mode.
-    for (int tries = 1;; ++tries) {
-      const hid_t f = H5Fopen(path.c_str(), H5F_ACC_RDONLY | H5F_ACC_SWMR_READ, H5P_DEFAULT);
-      if (f >= 0 || tries == 20 || hdf5_reason().find("SWMR") == std::string::npos) {
-        m.file = make(f, "cannot open as an HDF5 trajectory");
-        break;
-      }
-      std::this_thread::sleep_for(std::chrono::milliseconds(50));
-    }
+    // SWMR reading: the file may be open for writing by a run.
+    m.file = make(H5Fopen(path.c_str(), H5F_ACC_RDONLY | H5F_ACC_SWMR_READ, H5P_DEFAULT),
+                  "cannot open as an HDF5 trajectory");
     if (!exists(m.file, "particles") || !exists(m.file, "observables"))
       throw H5Failure("not an H5MD trajectory of coagulum (no /particles or /observables)");
     Id all = open_group(m.file, "particles/all");
