@@ -262,6 +262,13 @@ std::vector<T> read_array(hid_t loc, const char* name, hid_t mem_type,
   const std::string what = fmt::format("reading {}", name);
   Id d = open_dataset(loc, name);
   const auto dims = extent(d);
+  // No more values than the file stores (the data is unfiltered but for a
+  // checksum): a damaged extent must not make the reader allocate for them.
+  Id type = make(H5Dget_type(d), what);
+  double bytes = static_cast<double>(H5Tget_size(type));
+  for (hsize_t x : dims) bytes *= static_cast<double>(x);
+  if (bytes > static_cast<double>(H5Dget_storage_size(d)))
+    throw H5Failure(fmt::format("{}: its extent claims more data than the file stores", name));
   hsize_t n = 1;
   for (hsize_t x : dims) n *= x;
   std::vector<T> v(static_cast<std::size_t>(n));
