@@ -47,13 +47,19 @@ if(COAGULUM_OPENMP)
   find_package(OpenMP REQUIRED)
 endif()
 
-# The core: framework and built-in plug-ins in one shared library, so that the
-# plug-ins' self-registration runs when it loads and out-of-tree plug-ins link
-# against the very registry the program uses.
-file(GLOB COAGULUM_FRAMEWORK_SOURCES CONFIGURE_DEPENDS framework/*.cpp)
-list(FILTER COAGULUM_FRAMEWORK_SOURCES EXCLUDE REGEX ".*/main\\.cpp$")
+# The layers (docs/architecture.md). coagulum_core: the plug-in API, the
+# scenario configuration, the engine, the integration support, the analysis and
+# the file formats, with the built-in plug-ins, in one shared library, so that
+# the plug-ins' self-registration runs when it loads and out-of-tree plug-ins
+# link against the very registry the program uses.
+set(COAGULUM_CORE_LAYERS api config engine integrate analysis io)
+set(COAGULUM_CORE_SOURCES)
+foreach(layer ${COAGULUM_CORE_LAYERS})
+  file(GLOB layer_sources CONFIGURE_DEPENDS framework/${layer}/*.cpp)
+  list(APPEND COAGULUM_CORE_SOURCES ${layer_sources})
+endforeach()
 file(GLOB COAGULUM_PLUGIN_SOURCES CONFIGURE_DEPENDS plugins/*.cpp)
-add_library(coagulum_core SHARED ${COAGULUM_FRAMEWORK_SOURCES} ${COAGULUM_PLUGIN_SOURCES})
+add_library(coagulum_core SHARED ${COAGULUM_CORE_SOURCES} ${COAGULUM_PLUGIN_SOURCES})
 target_include_directories(coagulum_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(coagulum_core PUBLIC COAGULUM_VERSION="${PROJECT_VERSION}")
 target_link_libraries(coagulum_core PUBLIC Eigen3::Eigen yaml-cpp spdlog::spdlog fmt::fmt
@@ -64,10 +70,16 @@ if(COAGULUM_OPENMP)
   target_link_libraries(coagulum_core PUBLIC OpenMP::OpenMP_CXX)
 endif()
 
-# MPI (the distribution of `coagulum sweep` over ranks) only in the program.
+# coagulum_app: what the program does with the core (run, analyze, sweep, pec,
+# the console), on top of it.
+file(GLOB COAGULUM_APP_SOURCES CONFIGURE_DEPENDS framework/app/*.cpp)
+add_library(coagulum_app STATIC ${COAGULUM_APP_SOURCES})
+target_link_libraries(coagulum_app PUBLIC coagulum_core)
+
+# The command line; MPI (the distribution of `coagulum sweep` over ranks) only here.
 find_package(MPI REQUIRED COMPONENTS CXX)
-add_executable(coagulum framework/main.cpp framework/mpi/sweep_mpi.cpp)
-target_link_libraries(coagulum PRIVATE coagulum_core CLI11::CLI11 MPI::MPI_CXX)
+add_executable(coagulum cli/main.cpp cli/mpi/sweep_mpi.cpp)
+target_link_libraries(coagulum PRIVATE coagulum_app CLI11::CLI11 MPI::MPI_CXX)
 
 if(COAGULUM_BENCH)
   add_subdirectory(bench)
@@ -96,7 +108,7 @@ if(COAGULUM_TESTS)
   foreach(src ${COAGULUM_TEST_SOURCES})
     get_filename_component(name ${src} NAME_WE)
     add_executable(${name} ${src} $<TARGET_OBJECTS:coagulum_test_main>)
-    target_link_libraries(${name} PRIVATE coagulum_core doctest::doctest)
+    target_link_libraries(${name} PRIVATE coagulum_app doctest::doctest)
     target_compile_definitions(${name} PRIVATE
       COAGULUM_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
       COAGULUM_EXAMPLE_PLUGIN="$<TARGET_FILE:example_force>"

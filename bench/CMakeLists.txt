@@ -1,3 +1,3 @@
 # coagulum-bench: the benchmark harness (bench/run drives it). Not a test.
 add_executable(coagulum-bench coagulum_bench.cpp)
-target_link_libraries(coagulum-bench PRIVATE coagulum_core CLI11::CLI11)
+target_link_libraries(coagulum-bench PRIVATE coagulum_app CLI11::CLI11)

@@ -23,16 +23,16 @@
 #include <omp.h>
 #endif
 
-#include "framework/analysis.hpp"
-#include "framework/constants.hpp"
-#include "framework/domain.hpp"
-#include "framework/error.hpp"
-#include "framework/integrator.hpp"
-#include "framework/neighbors.hpp"
-#include "framework/numerics.hpp"
-#include "framework/registry.hpp"
-#include "framework/scenario.hpp"
-#include "framework/scene.hpp"
+#include "framework/analysis/analysis.hpp"
+#include "framework/api/constants.hpp"
+#include "framework/api/domain.hpp"
+#include "framework/api/error.hpp"
+#include "framework/api/integrator.hpp"
+#include "framework/api/numerics.hpp"
+#include "framework/api/registry.hpp"
+#include "framework/config/scenario.hpp"
+#include "framework/engine/neighbors.hpp"
+#include "framework/engine/scene.hpp"
 
 namespace {
 

@@ -3,8 +3,8 @@
 // the other with the speed v that makes its kinetic energy Pe k_B T (eq 23).
 #include <cmath>
 
-#include "framework/domain.hpp"
-#include "framework/registry.hpp"
+#include "framework/api/domain.hpp"
+#include "framework/api/registry.hpp"
 
 namespace coagulum {
 namespace {

@@ -10,9 +10,9 @@
 #include <string>
 #include <vector>
 
-#include "framework/domain.hpp"
-#include "framework/error.hpp"
-#include "framework/registry.hpp"
+#include "framework/api/domain.hpp"
+#include "framework/api/error.hpp"
+#include "framework/api/registry.hpp"
 
 namespace coagulum {
 namespace {

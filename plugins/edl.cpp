@@ -1,7 +1,7 @@
 // edl: electrostatic double-layer repulsion at constant surface potential (eq 8).
 #include <cmath>
 
-#include "framework/registry.hpp"
+#include "framework/api/registry.hpp"
 
 namespace coagulum {
 namespace {

@@ -1,5 +1,5 @@
 // fluid_torque: viscous torque relative to the fluid's local rotation (eq 6).
-#include "framework/registry.hpp"
+#include "framework/api/registry.hpp"
 
 namespace coagulum {
 namespace {

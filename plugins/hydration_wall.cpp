@@ -2,7 +2,7 @@
 // (eq 20), on every wall of the domain, no torque.
 #include <cmath>
 
-#include "framework/registry.hpp"
+#include "framework/api/registry.hpp"
 
 namespace coagulum {
 namespace {

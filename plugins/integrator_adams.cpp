@@ -7,8 +7,8 @@
 
 #include <cstdlib>
 
-#include "framework/registry.hpp"
-#include "plugins/ode_support.hpp"
+#include "framework/api/registry.hpp"
+#include "framework/integrate/ode_support.hpp"
 
 namespace coagulum {
 namespace {

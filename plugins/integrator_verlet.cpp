@@ -15,12 +15,12 @@
 #include <algorithm>
 #include <cmath>
 
-#include "framework/domain.hpp"
-#include "framework/error.hpp"
-#include "framework/integrator.hpp"
-#include "framework/registry.hpp"
-#include "framework/scene.hpp"
-#include "plugins/ode_support.hpp"
+#include "framework/api/domain.hpp"
+#include "framework/api/error.hpp"
+#include "framework/api/integrator.hpp"
+#include "framework/api/registry.hpp"
+#include "framework/engine/scene.hpp"
+#include "framework/integrate/ode_support.hpp"
 
 namespace coagulum {
 namespace {

@@ -6,10 +6,10 @@
 #include <cmath>
 #include <vector>
 
-#include "framework/error.hpp"
-#include "framework/numerics.hpp"
-#include "framework/profile.hpp"
-#include "framework/registry.hpp"
+#include "framework/api/error.hpp"
+#include "framework/api/numerics.hpp"
+#include "framework/api/registry.hpp"
+#include "framework/engine/profile.hpp"
 
 namespace coagulum {
 namespace {

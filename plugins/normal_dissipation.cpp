@@ -2,9 +2,9 @@
 // contact (eqs 16-19), eta_N = alpha_f (m* k_N)^(1/2) with k_N = 4/3 E* a (§5).
 #include <cmath>
 
-#include "framework/error.hpp"
-#include "framework/numerics.hpp"
-#include "framework/registry.hpp"
+#include "framework/api/error.hpp"
+#include "framework/api/numerics.hpp"
+#include "framework/api/registry.hpp"
 
 namespace coagulum {
 namespace {

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "framework/registry.hpp"
+#include "framework/api/registry.hpp"
 
 namespace coagulum {
 namespace {

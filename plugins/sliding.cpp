@@ -2,7 +2,7 @@
 // History: the spring stretch xi_T along t.
 #include <cmath>
 
-#include "framework/registry.hpp"
+#include "framework/api/registry.hpp"
 
 namespace coagulum {
 namespace {

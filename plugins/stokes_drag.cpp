@@ -1,5 +1,5 @@
 // stokes_drag: Stokes drag relative to the undisturbed flow (eq 5).
-#include "framework/registry.hpp"
+#include "framework/api/registry.hpp"
 
 namespace coagulum {
 namespace {

@@ -2,7 +2,7 @@
 // form (eq 7), not its Derjaguin limit.
 #include <cmath>
 
-#include "framework/registry.hpp"
+#include "framework/api/registry.hpp"
 
 namespace coagulum {
 namespace {

@@ -27,12 +27,12 @@
 #include <string>
 #include <vector>
 
-#include "framework/error.hpp"
-#include "framework/integrator.hpp"
-#include "framework/pec.hpp"
-#include "framework/registry.hpp"
-#include "framework/scenario.hpp"
-#include "framework/scene.hpp"
+#include "framework/api/error.hpp"
+#include "framework/api/integrator.hpp"
+#include "framework/api/registry.hpp"
+#include "framework/app/pec.hpp"
+#include "framework/config/scenario.hpp"
+#include "framework/engine/scene.hpp"
 
 namespace coagulum::test {
 

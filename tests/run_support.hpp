@@ -10,8 +10,8 @@
 #include <string>
 #include <vector>
 
-#include "framework/runner.hpp"
-#include "framework/scenario.hpp"
+#include "framework/app/runner.hpp"
+#include "framework/config/scenario.hpp"
 
 namespace coagulum::test {
 

@@ -7,8 +7,8 @@
 #include <memory>
 #include <string>
 
-#include "framework/scenario.hpp"
-#include "framework/scene.hpp"
+#include "framework/config/scenario.hpp"
+#include "framework/engine/scene.hpp"
 
 namespace coagulum::test {
 

@@ -11,9 +11,9 @@
 #include <set>
 #include <vector>
 
-#include "framework/analysis.hpp"
-#include "framework/constants.hpp"
-#include "framework/error.hpp"
+#include "framework/analysis/analysis.hpp"
+#include "framework/api/constants.hpp"
+#include "framework/api/error.hpp"
 
 using namespace coagulum;
 

@@ -6,8 +6,8 @@
 #include <memory>
 #include <vector>
 
-#include "framework/profile.hpp"
-#include "framework/registry.hpp"
+#include "framework/api/registry.hpp"
+#include "framework/engine/profile.hpp"
 #include "tests/reference/reference_csv.hpp"
 
 using namespace coagulum;

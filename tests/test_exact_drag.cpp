@@ -10,10 +10,10 @@
 #include <random>
 #include <string>
 
-#include "framework/constants.hpp"
-#include "framework/error.hpp"
-#include "framework/integrator.hpp"
-#include "framework/registry.hpp"
+#include "framework/api/constants.hpp"
+#include "framework/api/error.hpp"
+#include "framework/api/integrator.hpp"
+#include "framework/api/registry.hpp"
 #include "tests/support.hpp"
 
 using namespace coagulum;

@@ -11,9 +11,9 @@
 #include <string>
 #include <vector>
 
-#include "framework/registry.hpp"
-#include "framework/scenario.hpp"
-#include "framework/scene.hpp"
+#include "framework/api/registry.hpp"
+#include "framework/config/scenario.hpp"
+#include "framework/engine/scene.hpp"
 #include "tests/support.hpp"
 
 using namespace coagulum;

@@ -19,8 +19,8 @@
 #include <string>
 #include <utility>
 
-#include "framework/error.hpp"
-#include "framework/h5md.hpp"
+#include "framework/api/error.hpp"
+#include "framework/io/h5md.hpp"
 #include "tests/support.hpp"
 
 using namespace coagulum;

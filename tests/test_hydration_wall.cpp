@@ -5,8 +5,8 @@
 #include <cmath>
 #include <memory>
 
-#include "framework/registry.hpp"
-#include "framework/scene.hpp"
+#include "framework/api/registry.hpp"
+#include "framework/engine/scene.hpp"
 #include "tests/reference/reference_csv.hpp"
 #include "tests/support.hpp"
 

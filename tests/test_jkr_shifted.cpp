@@ -8,8 +8,8 @@
 #include <limits>
 #include <memory>
 
-#include "framework/scenario.hpp"
-#include "framework/scene.hpp"
+#include "framework/config/scenario.hpp"
+#include "framework/engine/scene.hpp"
 #include "tests/reference/reference_csv.hpp"
 #include "tests/support.hpp"
 

@@ -11,13 +11,13 @@
 #include <string>
 #include <vector>
 
-#include "framework/error.hpp"
-#include "framework/integrator.hpp"
-#include "framework/neighbors.hpp"
-#include "framework/registry.hpp"
-#include "framework/scenario.hpp"
-#include "framework/scene.hpp"
-#include "framework/sweep.hpp"
+#include "framework/api/error.hpp"
+#include "framework/api/integrator.hpp"
+#include "framework/api/registry.hpp"
+#include "framework/app/sweep.hpp"
+#include "framework/config/scenario.hpp"
+#include "framework/engine/neighbors.hpp"
+#include "framework/engine/scene.hpp"
 #include "tests/cli.hpp"
 #include "tests/support.hpp"
 

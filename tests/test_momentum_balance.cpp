@@ -22,10 +22,10 @@
 #include <string>
 #include <vector>
 
-#include "framework/integrator.hpp"
-#include "framework/registry.hpp"
-#include "framework/scenario.hpp"
-#include "framework/scene.hpp"
+#include "framework/api/integrator.hpp"
+#include "framework/api/registry.hpp"
+#include "framework/config/scenario.hpp"
+#include "framework/engine/scene.hpp"
 
 using namespace coagulum;
 

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "framework/error.hpp"
+#include "framework/api/error.hpp"
 #include "tests/reference/contact_closed_forms.hpp"
 
 using namespace coagulum;

@@ -1,12 +1,12 @@
-// coagulum pec: the critical Peclet number by bisection (framework/pec.hpp).
+// coagulum pec: the critical Peclet number by bisection (framework/app/pec.hpp).
 #include <doctest/doctest.h>
 
 #include <array>
 #include <cstdio>
 #include <memory>
 
-#include "framework/error.hpp"
-#include "framework/pec.hpp"
+#include "framework/api/error.hpp"
+#include "framework/app/pec.hpp"
 #include "tests/collision_body.hpp"
 #include "tests/support.hpp"
 

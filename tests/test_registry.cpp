@@ -17,8 +17,8 @@
 #include <string>
 #include <vector>
 
-#include "framework/error.hpp"
-#include "framework/registry.hpp"
+#include "framework/api/error.hpp"
+#include "framework/api/registry.hpp"
 #include "tests/cli.hpp"
 #include "tests/support.hpp"
 

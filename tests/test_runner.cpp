@@ -17,10 +17,10 @@
 #include <memory>
 #include <string>
 
-#include "framework/error.hpp"
-#include "framework/h5md.hpp"
-#include "framework/runner.hpp"
-#include "framework/scenario.hpp"
+#include "framework/api/error.hpp"
+#include "framework/app/runner.hpp"
+#include "framework/config/scenario.hpp"
+#include "framework/io/h5md.hpp"
 #include "tests/run_support.hpp"
 #include "tests/support.hpp"
 

@@ -16,7 +16,7 @@
 #include <string>
 #include <vector>
 
-#include "framework/error.hpp"
+#include "framework/api/error.hpp"
 #include "tests/cli.hpp"
 #include "tests/support.hpp"
 

@@ -21,8 +21,8 @@
 #include <utility>
 #include <vector>
 
-#include "framework/error.hpp"
-#include "framework/scene.hpp"
+#include "framework/api/error.hpp"
+#include "framework/engine/scene.hpp"
 #include "tests/support.hpp"
 
 using namespace coagulum;

@@ -22,8 +22,8 @@
 #include <thread>
 #include <vector>
 
-#include "framework/error.hpp"
-#include "framework/sweep.hpp"
+#include "framework/api/error.hpp"
+#include "framework/app/sweep.hpp"
 #include "tests/support.hpp"
 
 using namespace coagulum;

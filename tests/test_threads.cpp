@@ -1,4 +1,4 @@
-// Thread-count independence of the force loop (framework/scene.cpp): with
+// Thread-count independence of the force loop (framework/engine/scene.cpp): with
 // N >= 512 the pair rows are shared among the OpenMP threads, each summing into
 // its own buffer, and the buffers are added in thread order. A run is then
 // bit-reproducible at a given thread count and differs across thread counts by
@@ -21,10 +21,10 @@
 #include <memory>
 #include <string>
 
-#include "framework/integrator.hpp"
-#include "framework/registry.hpp"
-#include "framework/scenario.hpp"
-#include "framework/scene.hpp"
+#include "framework/api/integrator.hpp"
+#include "framework/api/registry.hpp"
+#include "framework/config/scenario.hpp"
+#include "framework/engine/scene.hpp"
 
 using namespace coagulum;
 

@@ -15,8 +15,8 @@
 #include <memory>
 #include <string>
 
-#include "framework/error.hpp"
-#include "framework/registry.hpp"
+#include "framework/api/error.hpp"
+#include "framework/api/registry.hpp"
 #include "tests/support.hpp"
 
 using namespace coagulum;

@@ -3,7 +3,7 @@
 // scenario under `plugins:`; see docs/plugins-authoring.md.
 #include <cmath>
 
-#include "framework/registry.hpp"
+#include "framework/api/registry.hpp"
 
 namespace {
 

@@ -11,10 +11,10 @@
 #include <string>
 #include <vector>
 
-#include "framework/error.hpp"
-#include "framework/integrator.hpp"
-#include "framework/registry.hpp"
-#include "framework/scene.hpp"
+#include "framework/api/error.hpp"
+#include "framework/api/integrator.hpp"
+#include "framework/api/registry.hpp"
+#include "framework/engine/scene.hpp"
 
 namespace {
 using namespace coagulum;

@@ -5,7 +5,7 @@ set(COAGULUM_FUZZ_TARGETS scenario set sweep trajectory checkpoint)
 add_library(coagulum_fuzz_targets OBJECT support.cpp no_dlopen.cpp scenario.cpp set.cpp sweep.cpp
   trajectory.cpp checkpoint.cpp)
 target_include_directories(coagulum_fuzz_targets PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(coagulum_fuzz_targets PUBLIC coagulum_core)
+target_link_libraries(coagulum_fuzz_targets PUBLIC coagulum_app)
 
 if(COAGULUM_FUZZ)
   foreach(t ${COAGULUM_FUZZ_TARGETS})

@@ -1,6 +1,6 @@
 // The checkpoint reader on a file of arbitrary bytes.
-#include "framework/error.hpp"
-#include "framework/h5md.hpp"
+#include "framework/api/error.hpp"
+#include "framework/io/h5md.hpp"
 #include "tests/fuzz/fuzz.hpp"
 
 namespace coagulum::fuzz {

@@ -10,9 +10,9 @@
 #include <string>
 #include <vector>
 
-#include "framework/error.hpp"
-#include "framework/h5md.hpp"
-#include "framework/scenario.hpp"
+#include "framework/api/error.hpp"
+#include "framework/config/scenario.hpp"
+#include "framework/io/h5md.hpp"
 #include "tests/fuzz/fuzz.hpp"
 
 namespace fs = std::filesystem;

@@ -1,7 +1,7 @@
 // The scenario loader on arbitrary text.
-#include "framework/scenario.hpp"
+#include "framework/config/scenario.hpp"
 
-#include "framework/error.hpp"
+#include "framework/api/error.hpp"
 #include "tests/fuzz/fuzz.hpp"
 
 namespace coagulum::fuzz {

@@ -1,8 +1,8 @@
 // `--set` on the built-in scenario: one override per line of the input.
 #include <vector>
 
-#include "framework/error.hpp"
-#include "framework/scenario.hpp"
+#include "framework/api/error.hpp"
+#include "framework/config/scenario.hpp"
 #include "tests/fuzz/fuzz.hpp"
 
 namespace coagulum::fuzz {

@@ -1,15 +1,15 @@
 // The sweep loader on arbitrary text. It reads the base scenario the sweep
 // names from a directory of the target's own, the only files an input may
 // name: base.yaml (the built-in scenario) and shear.yaml (a shear cell).
-#include "framework/sweep.hpp"
+#include "framework/app/sweep.hpp"
 
 #include <yaml-cpp/yaml.h>
 
 #include <filesystem>
 #include <fstream>
 
-#include "framework/error.hpp"
-#include "framework/scenario.hpp"
+#include "framework/api/error.hpp"
+#include "framework/config/scenario.hpp"
 #include "tests/fuzz/fuzz.hpp"
 
 namespace coagulum::fuzz {

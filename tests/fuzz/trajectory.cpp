@@ -3,8 +3,8 @@
 #include <Eigen/Core>
 #include <algorithm>
 
-#include "framework/error.hpp"
-#include "framework/h5md.hpp"
+#include "framework/api/error.hpp"
+#include "framework/io/h5md.hpp"
 #include "tests/fuzz/fuzz.hpp"
 
 namespace coagulum::fuzz {

@@ -1,5 +1,5 @@
 // A broken plug-in library for the tests: it registers a name already taken.
-#include "framework/registry.hpp"
+#include "framework/api/registry.hpp"
 
 namespace {
 class Nothing final : public coagulum::WallTerm {

@@ -3,7 +3,7 @@
 #include <cstdlib>
 #include <fstream>
 
-#include "framework/registry.hpp"
+#include "framework/api/registry.hpp"
 
 namespace {
 const bool marked = [] {

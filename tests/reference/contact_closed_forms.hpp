@@ -8,7 +8,7 @@
 #include <memory>
 #include <string>
 
-#include "framework/scene.hpp"
+#include "framework/engine/scene.hpp"
 #include "tests/support.hpp"
 
 namespace coagulum::test::ref {

@@ -14,7 +14,7 @@
 #include <string>
 #include <vector>
 
-#include "framework/profile.hpp"
+#include "framework/engine/profile.hpp"
 #include "tests/support.hpp"
 
 namespace coagulum::test::reference {

@@ -1,0 +1,118 @@
+#pragma once
+// The plug-in API for physical terms. A term is a small evaluator: it maps the
+// geometry of one particle, pair or particle-wall gap to forces, torques and
+// energies. The loops that call them are written once, in the framework.
+//
+// Sign conventions: h is the surface-surface separation (h < 0: overlap);
+// a normal force F > 0 is repulsive. In a pair (i, j), n is the unit vector from
+// i to j and t = (-n_y, n_x).
+#include <memory>
+#include <string>
+
+#include "framework/api/medium.hpp"
+
+namespace coagulum {
+
+class NormalProfile;
+
+// A non-contact normal pair potential (vdw, edl): analytic, raw (unshifted)
+// energy and force. The framework force-shifts each term to zero at h_cut().
+class NormalTerm {
+ public:
+  virtual ~NormalTerm() = default;
+  virtual double energy(double h) const = 0;  // J
+  virtual double force(double h) const = 0;   // N, = -dU/dh
+  virtual double h_cut() const = 0;           // m
+};
+
+// What the contact model (jkr_shifted) computes once per pair in contact and
+// shares with the contact sub-models (dissipation, sliding, rolling).
+struct ContactGeom {
+  double h = 0;      // separation, m
+  double delta = 0;  // JKR overlap on the shifted axis, delta = delta(x_lim) + (h_x - h), m
+  double x = 0;      // a / a0
+  double a = 0;      // contact radius, m
+  double F_ne = 0;   // JKR normal force, N (> 0 repulsive)
+  double k_N = 0;    // normal stiffness 4/3 E* a, N m^-1
+};
+
+// Constants of the contact model, fixed at set-up.
+struct ContactConstants {
+  double a0 = 0, delta_c = 0, F_C = 0;  // eqs 10, 13, 15
+  double R_star = 0, E_star = 0, G_star = 0, m_star = 0;
+  double h_x = 0;            // below h_x a pair is in contact
+  double delta_lim = 0;      // delta(x_lim) < 0
+  double h_primary_min = 0;  // where the joined force is zero on the contact branch
+};
+
+// The contact model: the JKR branch joined to the non-contact profile (§3.4).
+class ContactModel {
+ public:
+  virtual ~ContactModel() = default;
+  // Called once by the framework with the scene's non-contact profile, which may
+  // hold no terms (then JKR is unshifted).
+  virtual void join(const NormalProfile& noncontact) = 0;
+  virtual const ContactConstants& constants() const = 0;
+  virtual ContactGeom geometry(double h) const = 0;  // for h < h_x
+  // Energy on the contact branch relative to its value at h_x: U(h) - U(h_x).
+  virtual double energy_below_h_x(double h) const = 0;
+};
+
+// Relative motion of a pair in contact at the contact point (eqs 16-17).
+struct PairKinematics {
+  double vn = 0;  // (v_i^c - v_j^c) . n, > 0 approaching
+  double vs = 0;  // (v_i^c - v_j^c) . t, the tangential slip velocity
+  double vL = 0;  // -R* (Omega_i - Omega_j), the rolling velocity
+};
+
+// What contact terms add for a pair. Fn > 0 repulsive (force on i is -Fn n,
+// on j +Fn n). Ft acts on i along t at the contact point (on j: -Ft t); the
+// framework adds its torques. M_i, M_j: extra couples (rolling).
+struct PairForce {
+  double Fn = 0, Ft = 0, M_i = 0, M_j = 0;
+};
+
+// A contact sub-model (normal_dissipation, sliding, rolling). Active for h < h_x.
+// A term may own history (springs): its rate is integrated state; the framework
+// calls project_history only between accepted steps.
+class ContactTerm {
+ public:
+  virtual ~ContactTerm() = default;
+  virtual int history_size() const { return 0; }
+  virtual void add(const ContactGeom& g, const ContactConstants& c, const PairKinematics& k,
+                   const double* history, PairForce& out) const = 0;
+  virtual void history_rate(const ContactGeom&, const ContactConstants&, const PairKinematics&,
+                            const double* /*history*/, double* /*rate*/) const {}
+  virtual void project_history(const ContactGeom&, const ContactConstants&, const PairKinematics&,
+                               double* /*history*/) const {}
+};
+
+// A particle-wall term (hydration_wall): energy and force against the
+// surface-wall gap H; F > 0 pushes the particle away from the wall.
+class WallTerm {
+ public:
+  virtual ~WallTerm() = default;
+  virtual double energy(double H) const = 0;
+  virtual double force(double H) const = 0;
+  virtual double range() const = 0;  // beyond this gap the term is skipped
+};
+
+// What a per-particle term sees of one particle and of the flow at its centre.
+struct ParticleSample {
+  double vx = 0, vy = 0, omega = 0;           // particle
+  double ux = 0, uy = 0, fluid_rotation = 0;  // fluid velocity, local rotation rate (omega/2)
+};
+
+// A per-particle (fluid) term: stokes_drag, fluid_torque. Linear in the
+// particle's velocity and rotation rate: F = c_v (u - v), M = c_w (w_F - w).
+class ParticleTerm {
+ public:
+  virtual ~ParticleTerm() = default;
+  virtual void add(const ParticleSample& p, double& fx, double& fy, double& torque) const = 0;
+  // The linear drag coefficients (N s m^-1 and N m s), for schemes that treat
+  // the drag exactly.
+  virtual double translational_coefficient() const { return 0; }
+  virtual double rotational_coefficient() const { return 0; }
+};
+
+}  // namespace coagulum

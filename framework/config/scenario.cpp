@@ -1,0 +1,706 @@
+#include "framework/config/scenario.hpp"
+
+#include <fmt/format.h>
+#include <yaml-cpp/eventhandler.h>
+
+#include <algorithm>
+#include <charconv>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <map>
+#include <optional>
+#include <set>
+
+#include "framework/api/domain.hpp"
+#include "framework/api/error.hpp"
+#include "framework/api/integrator.hpp"
+#include "framework/api/registry.hpp"
+
+namespace coagulum {
+
+bool Scenario::has_interaction(const std::string& name) const {
+  return std::any_of(interactions.begin(), interactions.end(),
+                     [&](const auto& p) { return p.first == name; });
+}
+
+const Params& Scenario::interaction(const std::string& name) const {
+  for (const auto& [n, p] : interactions)
+    if (n == name) return p;
+  throw Error(fmt::format("internal: scenario has no interaction '{}'", name));
+}
+
+Schema run_schema() {
+  Schema s;
+  s.params = {positive("t_end", "s", 1e-6, "simulated time to reach"),
+              positive("sample_dt", "s", 4e-10, "sampling interval")};
+  ParamSpec every = ranged("checkpoint_every", "samples", 100, 1, 1e15,
+                           "write a checkpoint every this many samples (and at the end)");
+  every.integer = true;
+  ParamSpec frames = ranged("trajectory_every", "samples", 1, 1, 1e15,
+                            "write positions, velocities and aggregates every this many samples "
+                            "(the observables every sample)");
+  frames.integer = true;
+  s.params.push_back(every);
+  s.params.push_back(frames);
+  return s;
+}
+
+Schema analysis_schema() {
+  const double inf = std::numeric_limits<double>::infinity();
+  auto fraction = [](std::string name, double def, std::string doc) {
+    ParamSpec p = ranged(std::move(name), "-", def, 0, 1, std::move(doc));
+    p.min_exclusive = true;
+    return p;
+  };
+  Schema s;
+  s.params = {optional_ranged("h_bond", "m", -inf, inf,
+                              "bonded when the surface gap is below this (default: the contact "
+                              "model's h_x)"),
+              fraction("lag_fraction", 0.05,
+                       "lag line: samples before n_p first reaches this "
+                       "fraction of max n_p"),
+              fraction("growth_lo", 0.2, "growth line: from this fraction of max n_p"),
+              fraction("growth_hi", 0.8, "growth line: up to this fraction of max n_p"),
+              non_negative("smooth_window", "s", 0.0,
+                           "width of the smoother of d n_p2/dt (0: chosen from the data)"),
+              non_negative("plateau_slope_fraction", "-", 0.1,
+                           "t_c is reached when the final slope of n_p is at most this fraction "
+                           "of the growth slope")};
+  return s;
+}
+
+Schema numerics_schema() {
+  Schema s;
+  ParamSpec table = ranged("pair_table", "intervals", 256, 0, 65536,
+                           "tabulate the non-contact pair force (cubic Hermite, this many "
+                           "intervals per octave of h - h_x from 0.05 nm); 0: analytic");
+  table.integer = true;
+  s.params = {table};
+  return s;
+}
+
+namespace {
+
+// Every sample is kept in memory for the kinetic analysis (tens of bytes each)
+// and is a row of the trajectory's observables.
+constexpr double kMaxSamples = 1e8;
+// A run of more steps would not end in weeks even for two particles, and its
+// step times t0 + k dt would be rounded by more than 2e-4 dt.
+constexpr double kMaxSteps = 1e12;
+
+// Where to report a problem with map[key]: the value, or the key when the value
+// is empty (the mark of an empty value lies after the key, often on the next line).
+YAML::Node place(const YAML::Node& map, const std::string& key) {
+  const YAML::Node v = map[key];
+  if (!v.IsDefined() || !v.IsNull()) return v;
+  for (const auto& kv : map)
+    if (kv.first.IsScalar() && kv.first.Scalar() == key) return kv.first;
+  return v;
+}
+
+const char* node_type(const YAML::Node& n) {
+  switch (n.Type()) {
+    case YAML::NodeType::Map: return "a mapping";
+    case YAML::NodeType::Sequence: return "a list";
+    case YAML::NodeType::Scalar: return "a scalar";
+    case YAML::NodeType::Null: return "nothing";
+    default: return "an undefined value";
+  }
+}
+
+std::string join(const std::vector<std::string>& v) {
+  std::string s;
+  for (const auto& x : v) s += (s.empty() ? "" : ", ") + x;
+  return s;
+}
+
+class Validator {
+ public:
+  Validator(std::string source, std::set<std::string> overridden)
+      : source_(std::move(source)), overridden_(std::move(overridden)) {}
+
+  std::string where(const YAML::Node& n, const std::string& path) const {
+    for (const auto& o : overridden_)
+      if (path == o || path.rfind(o + ".", 0) == 0 || path.rfind(o + "[", 0) == 0)
+        return fmt::format("--set {}", o);
+    if (n.IsDefined() && !n.Mark().is_null())
+      return fmt::format("{}:{}:{}", source_, n.Mark().line + 1, n.Mark().column + 1);
+    // A section or key that only an override created has no place in the file.
+    for (const auto& o : overridden_)
+      if (o.rfind(path + ".", 0) == 0) return fmt::format("--set {}", o);
+    return source_;
+  }
+  void error(const YAML::Node& n, const std::string& path, const std::string& msg) {
+    errors_.push_back(fmt::format("{}: {}: {}", where(n, path), path, msg));
+  }
+  const std::vector<std::string>& errors() const { return errors_; }
+
+  // The name of a mapping's key, or nothing (reported) when the key is not a
+  // name or repeats one given earlier in the same mapping.
+  std::optional<std::string> key(const YAML::Node& k, const std::string& parent,
+                                 std::map<std::string, YAML::Mark>& seen) {
+    if (!k.IsScalar()) {
+      error(k, parent.empty() ? "(top level)" : parent,
+            fmt::format("expected a key name, got {}", node_type(k)));
+      return std::nullopt;
+    }
+    const std::string name = k.Scalar();
+    const auto [it, fresh] = seen.emplace(name, k.Mark());
+    if (!fresh) {
+      error(k, parent.empty() ? name : parent + "." + name,
+            it->second.is_null() ? fmt::format("duplicate key '{}'", name)
+                                 : fmt::format("duplicate key '{}' (first given at line {})", name,
+                                               it->second.line + 1));
+      return std::nullopt;
+    }
+    return name;
+  }
+
+  // Checks a mapping against a schema; fills defaults; records the resolved values.
+  Params section(const YAML::Node& node, const std::string& path, const Schema& schema,
+                 YAML::Node resolved, const std::set<std::string>& skip = {}) {
+    Params out;
+    if (node.IsDefined() && !node.IsNull() && !node.IsMap()) {
+      error(node, path, fmt::format("expected a mapping of keys, got {}", node_type(node)));
+      return out;
+    }
+    std::map<std::string, YAML::Mark> seen;
+    if (node.IsMap())
+      for (const auto& kv : node) {
+        const auto name = this->key(kv.first, path, seen);
+        if (!name) continue;
+        const std::string& key = *name;
+        const std::string kpath = path + "." + key;
+        const YAML::Node& v = kv.second;
+        if (skip.count(key)) continue;
+        if (const ParamSpec* spec = schema.find(key)) {
+          const bool unitless = spec->unit == "-";
+          const std::string unit = unitless ? "dimensionless" : spec->unit;
+          if (!v.IsScalar()) {
+            error(v.IsNull() ? kv.first : v, kpath,
+                  fmt::format("expected a number ({}), got {}", unit, node_type(v)));
+            continue;
+          }
+          double x;
+          try {
+            x = v.as<double>();
+          } catch (const YAML::Exception&) {
+            error(v, kpath, fmt::format("expected a number ({}), got '{}'", unit, v.Scalar()));
+            continue;
+          }
+          if (!spec->in_range(x)) {
+            error(v, kpath,
+                  fmt::format("{} is out of range: expected {} in {}{} ({})", v.Scalar(),
+                              spec->integer ? "an integer" : "a value", spec->range_text(),
+                              unitless ? "" : " " + spec->unit, spec->doc));
+            continue;
+          }
+          out.set(key, x);
+          resolved[key] = x;
+        } else if (auto it = schema.strings.find(key); it != schema.strings.end()) {
+          if (!v.IsScalar()) {
+            error(v.IsNull() ? kv.first : v, kpath,
+                  fmt::format("expected a name, got {}", node_type(v)));
+            continue;
+          }
+          const auto& allowed = it->second;
+          if (!allowed.empty() &&
+              std::find(allowed.begin(), allowed.end(), v.Scalar()) == allowed.end()) {
+            error(v, kpath, fmt::format("'{}' is not one of: {}", v.Scalar(), join(allowed)));
+            continue;
+          }
+          out.set_str(key, v.Scalar());
+          resolved[key] = v.Scalar();
+        } else {
+          std::vector<std::string> known;
+          for (const auto& p : schema.params) known.push_back(p.name);
+          for (const auto& [k, _] : schema.strings) known.push_back(k);
+          for (const auto& k : skip) known.push_back(k);
+          error(
+              kv.first, kpath,
+              fmt::format("unknown key '{}'; expected {}", key,
+                          known.empty() ? std::string("no keys here") : "one of: " + join(known)));
+        }
+      }
+    for (const auto& p : schema.params) {
+      if (seen.count(p.name)) continue;
+      if (p.required())
+        error(node, path + "." + p.name,
+              fmt::format("missing required key '{}' ({}, {})", p.name, p.unit, p.doc));
+      else if (p.default_value) {
+        out.set(p.name, *p.default_value);
+        resolved[p.name] = *p.default_value;
+      }
+    }
+    return out;
+  }
+
+  // The plug-in that `path.kind` names, which must be of the given kind.
+  // `at` is where to report a section that is not a mapping (see place()).
+  const PluginInfo* kind(const YAML::Node& node, const YAML::Node& at, const std::string& path,
+                         PluginKind want) {
+    if (!node.IsMap()) {
+      error(at, path, fmt::format("expected a mapping with a 'kind', got {}", node_type(node)));
+      return nullptr;
+    }
+    const YAML::Node k = node["kind"];
+    if (!k.IsDefined()) {
+      error(node, path + ".kind",
+            fmt::format("missing required key 'kind' (one of: {})", names(want)));
+      return nullptr;
+    }
+    if (!k.IsScalar()) {
+      error(k, path + ".kind", fmt::format("expected a name, got {}", node_type(k)));
+      return nullptr;
+    }
+    const PluginInfo* info = Registry::global().find(k.Scalar());
+    if (!info) {
+      error(
+          k, path + ".kind",
+          fmt::format("unknown {} '{}'; registered: {}", kind_name(want), k.Scalar(), names(want)));
+      return nullptr;
+    }
+    if (info->kind != want) {
+      error(k, path + ".kind",
+            fmt::format("'{}' is a {} plug-in, not a {}; registered: {}", k.Scalar(),
+                        kind_name(info->kind), kind_name(want), names(want)));
+      return nullptr;
+    }
+    return info;
+  }
+
+  static std::string names(PluginKind want) {
+    std::vector<std::string> v;
+    for (const PluginInfo* p : Registry::global().all())
+      if (p->kind == want) v.push_back(p->name);
+    return join(v);
+  }
+
+ private:
+  std::string source_;
+  std::set<std::string> overridden_;
+  std::vector<std::string> errors_;
+};
+
+// Applies `a.b.c=value` to the tree; the value is parsed as YAML.
+void apply_override(YAML::Node& root, const std::string& o) {
+  const auto eq = o.find('=');
+  if (eq == std::string::npos || eq == 0)
+    throw Error(fmt::format("--set {}: expected KEY.PATH=VALUE", o));
+  const std::string path = o.substr(0, eq);
+  YAML::Node value;
+  try {
+    value = YAML::Load(o.substr(eq + 1));
+  } catch (const YAML::Exception& e) {
+    throw Error(fmt::format("--set {}: the value is not valid YAML: {}", o, e.msg));
+  }
+  std::vector<std::string> keys;
+  for (std::size_t begin = 0;;) {
+    const std::size_t dot = path.find('.', begin);
+    keys.push_back(path.substr(begin, dot == std::string::npos ? dot : dot - begin));
+    if (keys.back().empty()) throw Error(fmt::format("--set {}: empty key in '{}'", o, path));
+    if (dot == std::string::npos) break;
+    begin = dot + 1;
+  }
+  YAML::Node cur;
+  cur.reset(root);
+  for (std::size_t i = 0; i + 1 < keys.size(); ++i) {
+    YAML::Node next = cur[keys[i]];
+    if (next.IsDefined() && !next.IsNull() && !next.IsMap())
+      throw Error(fmt::format("--set {}: '{}' is not a mapping in the scenario", o, keys[i]));
+    if (!next.IsDefined() || next.IsNull()) cur[keys[i]] = YAML::Node(YAML::NodeType::Map);
+    YAML::Node child = cur[keys[i]];
+    cur.reset(child);
+  }
+  cur[keys.back()] = value;
+}
+
+// Where each document of a YAML text starts, and where its root node is.
+struct DocumentMarks : YAML::EventHandler {
+  std::vector<YAML::Mark> starts, roots;
+  void OnDocumentStart(const YAML::Mark& m) override { starts.push_back(m); }
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark& m, YAML::anchor_t) override { node(m); }
+  void OnAlias(const YAML::Mark& m, YAML::anchor_t) override { node(m); }
+  void OnScalar(const YAML::Mark& m, const std::string&, YAML::anchor_t,
+                const std::string&) override {
+    node(m);
+  }
+  void OnSequenceStart(const YAML::Mark& m, const std::string&, YAML::anchor_t,
+                       YAML::EmitterStyle::value) override {
+    node(m);
+  }
+  void OnSequenceEnd() override {}
+  void OnMapStart(const YAML::Mark& m, const std::string&, YAML::anchor_t,
+                  YAML::EmitterStyle::value) override {
+    node(m);
+  }
+  void OnMapEnd() override {}
+  void node(const YAML::Mark& m) {
+    if (roots.size() < starts.size()) roots.push_back(m);
+  }
+};
+
+template <class Base>
+void construct(const PluginInfo& info, const Params& p, const Medium& m) {
+  (void)Registry::global().make<Base>(info.name, p, m);
+}
+
+// Builds a plug-in once and drops it, so that the checks its constructor makes
+// (keys that exclude each other, sizes that leave no room) are reported with the
+// place in the scenario that configures it.
+void construct(const PluginInfo& info, const Params& p, const Medium& m) {
+  switch (info.kind) {
+    case PluginKind::normal: construct<NormalTerm>(info, p, m); break;
+    case PluginKind::contact: construct<ContactModel>(info, p, m); break;
+    case PluginKind::contact_term: construct<ContactTerm>(info, p, m); break;
+    case PluginKind::wall: construct<WallTerm>(info, p, m); break;
+    case PluginKind::particle: construct<ParticleTerm>(info, p, m); break;
+    case PluginKind::domain: construct<Domain>(info, p, m); break;
+    case PluginKind::integrator: construct<Integrator>(info, p, m); break;
+  }
+}
+
+// Why a scenario name cannot be a directory of its own (empty when it can).
+std::string name_problem(const std::string& name) {
+  if (name.empty()) return "the name is empty";
+  if (name == "." || name == "..") return fmt::format("'{}' is not a name", name);
+  if (name.size() > 255) return fmt::format("the name is {} bytes long, at most 255", name.size());
+  for (const char c : name) {
+    if (c == '/') return "the name contains '/'";
+    if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f)
+      return fmt::format("the name contains the control character {:#04x}",
+                         static_cast<unsigned char>(c));
+  }
+  return {};
+}
+
+}  // namespace
+
+const char* builtin_scenario_text() {
+  return R"(scenario: two_particles
+seed: 7
+material: { R_p: 50e-9, rho_p: 1050, E: 40e6, nu: 0.2, gamma: 3e-3 }
+fluid:    { eta_F: 1.0e-3, T: 298.15, eps_r: 78.5 }
+domain:   { kind: free, h0: 250e-9, Pe: 10 }
+interactions:
+  vdw:    { A_H: 1.3e-20, h_cut: 200e-9 }
+  edl:    { psi0: -0.040, kappa_inv: 1e-9, h_cut: 30e-9 }
+  jkr_shifted: {}
+  normal_dissipation: { alpha_f: 0.34 }
+integrator: { kind: verlet, dt: 1e-11 }
+run:      { t_end: 1.0e-6, sample_dt: 1e-8 }
+)";
+}
+
+std::string read_input_file(const std::string& path, const std::string& what) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec))
+    throw Error(fmt::format("{}: is a directory, not a {} file", path, what));
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw Error(fmt::format("{}: cannot open the {} file", path, what));
+  std::string text;
+  char buf[65536];
+  while (text.size() <= kMaxInputFileBytes && in.read(buf, sizeof buf))
+    text.append(buf, sizeof buf);
+  if (in.bad()) throw Error(fmt::format("{}: cannot read the {} file", path, what));
+  if (text.size() <= kMaxInputFileBytes) text.append(buf, static_cast<std::size_t>(in.gcount()));
+  if (text.size() > kMaxInputFileBytes)
+    throw Error(fmt::format("{}: the {} file is larger than {} MiB, the most a {} file may hold",
+                            path, what, kMaxInputFileBytes >> 20, what));
+  return text;
+}
+
+Scenario load_scenario(const std::string& path, const std::vector<std::string>& overrides) {
+  return parse_scenario(read_input_file(path, "scenario"), path, overrides);
+}
+
+Scenario parse_scenario(const std::string& text, const std::string& source,
+                        const std::vector<std::string>& overrides) {
+  // The documents are counted on the parser's events, not with YAML::LoadAll:
+  // yaml-cpp 0.7's LoadAll never returns on a token that no document can start
+  // with (`[],`), making an empty document of it again and again without
+  // consuming it.
+  DocumentMarks docs;
+  YAML::Node root;
+  try {
+    std::istringstream in(text);
+    YAML::Parser parser(in);
+    while (parser.HandleNextDocument(docs)) {
+      const auto& s = docs.starts;
+      if (s.size() > 1 && s.back().pos == s[s.size() - 2].pos)
+        throw Error(fmt::format("{}:{}:{}: YAML syntax error: unexpected '{}'", source,
+                                s.back().line + 1, s.back().column + 1,
+                                text.at(static_cast<std::size_t>(s.back().pos))));
+    }
+    root = YAML::Load(text);
+  } catch (const YAML::ParserException& e) {
+    throw Error(fmt::format("{}:{}:{}: YAML syntax error: {}", source, e.mark.line + 1,
+                            e.mark.column + 1, e.msg));
+  }
+  if (docs.starts.size() > 1) {
+    const YAML::Mark m = docs.roots[1];
+    throw Error(fmt::format("{}{}: expected one YAML document, found {} (separated by '---')",
+                            source, m.is_null() ? "" : fmt::format(":{}", m.line + 1),
+                            docs.starts.size()));
+  }
+  if (!root.IsMap())
+    throw Error(fmt::format("{}: expected a mapping of sections at the top, got {}{}", source,
+                            node_type(root), root.IsNull() ? " (is the file empty?)" : ""));
+  std::set<std::string> overridden;
+  for (const auto& o : overrides) {
+    apply_override(root, o);
+    overridden.insert(o.substr(0, o.find('=')));
+  }
+
+  Validator v(source, overridden);
+  Scenario sc;
+  sc.source = source;
+  YAML::Node res(YAML::NodeType::Map);
+
+  const std::set<std::string> sections = {"scenario", "seed",         "material",   "fluid",
+                                          "domain",   "interactions", "integrator", "run",
+                                          "plugins",  "analysis",     "numerics"};
+  std::map<std::string, YAML::Mark> top_keys;
+  for (const auto& kv : root) {
+    const auto name = v.key(kv.first, "", top_keys);
+    if (!name) continue;
+    const std::string& key = *name;
+    if (!sections.count(key))
+      v.error(kv.first, key,
+              fmt::format("unknown section '{}'; expected one of: scenario, seed, material, fluid, "
+                          "domain, interactions, integrator, run, plugins, analysis, numerics",
+                          key));
+  }
+
+  // Out-of-tree plug-ins first, so that the names they register are known.
+  if (const YAML::Node libs = root["plugins"]; libs.IsDefined() && !libs.IsNull()) {
+    if (!libs.IsSequence()) {
+      v.error(libs, "plugins",
+              fmt::format("expected a list of library paths, got {}", node_type(libs)));
+    } else {
+      // A relative name is looked for beside the scenario file, then in the
+      // working directory, and loaded by its absolute path: the system's
+      // library search never applies.
+      namespace fs = std::filesystem;
+      std::error_code ec;
+      const bool from_file = fs::is_regular_file(source, ec);
+      const fs::path base = from_file ? fs::absolute(source, ec).parent_path() : fs::path();
+      for (std::size_t k = 0; k < libs.size(); ++k) {
+        const std::string kpath = fmt::format("plugins[{}]", k);
+        if (!libs[k].IsScalar() || libs[k].Scalar().empty()) {
+          v.error(libs[k], kpath,
+                  fmt::format("expected a library path, got {}",
+                              libs[k].IsScalar() ? "an empty string" : node_type(libs[k])));
+          continue;
+        }
+        const fs::path name = libs[k].Scalar();
+        std::vector<std::string> tried;
+        if (name.is_relative() && from_file)
+          tried.push_back((base / name).lexically_normal().string());
+        if (const auto p = fs::absolute(name, ec).lexically_normal().string();
+            std::find(tried.begin(), tried.end(), p) == tried.end())
+          tried.push_back(p);
+        const auto lib = std::find_if(tried.begin(), tried.end(),
+                                      [&](const std::string& p) { return fs::exists(p, ec); });
+        if (lib == tried.end()) {
+          v.error(libs[k], kpath,
+                  fmt::format("plug-in library '{}' could not be loaded: no such file (looked for "
+                              "{})",
+                              name.string(), join(tried)));
+          continue;
+        }
+        try {
+          Registry::global().load_library(*lib);
+          sc.plugin_libraries.push_back(*lib);
+        } catch (const Error& e) {
+          v.error(libs[k], kpath, e.what());
+        }
+      }
+      // Absolute, so that the resolved scenario finds them from anywhere.
+      for (const auto& lib : sc.plugin_libraries) res["plugins"].push_back(lib);
+    }
+  }
+
+  if (const YAML::Node n = root["scenario"]; !n.IsDefined())
+    v.error(root, "scenario", "missing required key 'scenario' (the scenario's name)");
+  else if (!n.IsScalar())
+    v.error(place(root, "scenario"), "scenario",
+            fmt::format("expected a name, got {}", node_type(n)));
+  else if (const std::string why = name_problem(n.Scalar()); !why.empty())
+    v.error(place(root, "scenario"), "scenario",
+            fmt::format("{} (a name is one path component: the default output directory is "
+                        "out/<name>)",
+                        why));
+  else
+    sc.name = n.Scalar();
+  res["scenario"] = sc.name;
+
+  if (const YAML::Node n = root["seed"]; n.IsDefined()) {
+    const std::string text = n.IsScalar() ? n.Scalar() : "";
+    std::uint64_t s = 0;
+    const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), s);
+    if (text.empty() || ec != std::errc() || end != text.data() + text.size())
+      v.error(place(root, "seed"), "seed",
+              fmt::format("expected a non-negative integer below 2^64 (the random seed), got {}",
+                          n.IsScalar() ? "'" + text + "'" : node_type(n)));
+    else
+      sc.seed = s;
+  }
+  res["seed"] = sc.seed;
+
+  res["material"] = YAML::Node(YAML::NodeType::Map);
+  res["fluid"] = YAML::Node(YAML::NodeType::Map);
+  sc.material = v.section(root["material"], "material", Medium::material_schema(), res["material"]);
+  sc.fluid = v.section(root["fluid"], "fluid", Medium::fluid_schema(), res["fluid"]);
+
+  if (const YAML::Node d = root["domain"]; !d.IsDefined()) {
+    v.error(root, "domain", "missing required section 'domain' (with a 'kind')");
+  } else if (const PluginInfo* info =
+                 v.kind(d, place(root, "domain"), "domain", PluginKind::domain)) {
+    sc.domain_kind = info->name;
+    res["domain"] = YAML::Node(YAML::NodeType::Map);
+    res["domain"]["kind"] = info->name;
+    sc.domain = v.section(d, "domain", info->schema, res["domain"], {"kind"});
+  }
+
+  std::vector<YAML::Node> interaction_keys;  // parallel to sc.interactions
+  if (const YAML::Node in = root["interactions"]; !in.IsDefined()) {
+    v.error(root, "interactions",
+            "missing required section 'interactions' (the force plug-ins; {} for none)");
+  } else if (!in.IsNull() && !in.IsMap()) {
+    v.error(in, "interactions",
+            fmt::format("expected a mapping of plug-in names, got {}", node_type(in)));
+  } else {
+    res["interactions"] = YAML::Node(YAML::NodeType::Map);
+    int contact_models = 0;
+    std::map<std::string, YAML::Mark> seen;
+    if (in.IsMap())
+      for (const auto& kv : in) {
+        const auto key = v.key(kv.first, "interactions", seen);
+        if (!key) continue;
+        const std::string& name = *key;
+        const std::string path = "interactions." + name;
+        const PluginInfo* info = Registry::global().find(name);
+        if (info && (info->kind == PluginKind::domain || info->kind == PluginKind::integrator)) {
+          v.error(kv.first, path,
+                  fmt::format("'{}' is not an interaction but a plug-in of kind {}; name it as "
+                              "{}.kind instead",
+                              name, kind_name(info->kind), kind_name(info->kind)));
+          continue;
+        }
+        if (!info) {
+          std::vector<std::string> known;
+          for (const PluginInfo* p : Registry::global().all())
+            if (p->kind != PluginKind::domain && p->kind != PluginKind::integrator)
+              known.push_back(p->name);
+          v.error(
+              kv.first, path,
+              fmt::format("unknown interaction plug-in '{}'; registered: {} (out-of-tree plug-ins "
+                          "register when their library is listed under 'plugins')",
+                          name, join(known)));
+          continue;
+        }
+        if (info->kind == PluginKind::contact && ++contact_models > 1)
+          v.error(kv.first, path, "a scene takes one contact model");
+        res["interactions"][name] = YAML::Node(YAML::NodeType::Map);
+        sc.interactions.emplace_back(
+            name, v.section(kv.second, path, info->schema, res["interactions"][name]));
+        interaction_keys.push_back(kv.first);
+      }
+    for (std::size_t k = 0; k < sc.interactions.size(); ++k) {
+      const std::string& name = sc.interactions[k].first;
+      for (const auto& need : Registry::global().find(name)->requires_plugins)
+        if (!sc.has_interaction(need))
+          v.error(interaction_keys[k], "interactions." + name,
+                  fmt::format("'{}' acts in contact and needs '{}' in the same scene", name, need));
+    }
+  }
+
+  if (const YAML::Node it = root["integrator"]; !it.IsDefined()) {
+    sc.integrator_kind = "verlet";
+    sc.integrator = Params::defaults(Registry::global().find("verlet")->schema);
+    res["integrator"]["kind"] = "verlet";
+    for (const auto& [k, x] : sc.integrator.values()) res["integrator"][k] = x;
+  } else if (const PluginInfo* info =
+                 v.kind(it, place(root, "integrator"), "integrator", PluginKind::integrator)) {
+    sc.integrator_kind = info->name;
+    res["integrator"] = YAML::Node(YAML::NodeType::Map);
+    res["integrator"]["kind"] = info->name;
+    sc.integrator = v.section(it, "integrator", info->schema, res["integrator"], {"kind"});
+  }
+
+  res["run"] = YAML::Node(YAML::NodeType::Map);
+  sc.run = v.section(root["run"], "run", run_schema(), res["run"]);
+  const YAML::Node run_node = root["run"];
+  auto run_key = [&](const char* key) {
+    return run_node.IsMap() ? static_cast<const YAML::Node&>(run_node)[key] : YAML::Node();
+  };
+  if (sc.run.has("t_end") && sc.run.has("sample_dt")) {
+    const double t_end = sc.run["t_end"], dt = sc.run["sample_dt"];
+    const double samples = t_end / dt;
+    if (dt > t_end)
+      v.error(run_key("sample_dt"), "run.sample_dt",
+              fmt::format("{:g} s exceeds run.t_end = {:g} s: the run would take no sample", dt,
+                          t_end));
+    else if (!(samples <= kMaxSamples))
+      v.error(run_key("sample_dt"), "run.sample_dt",
+              fmt::format("run.t_end / run.sample_dt = {:g} / {:g} = {:.3g} samples, more than the "
+                          "{:g} a run may take (every sample is kept for the analysis)",
+                          t_end, dt, samples, kMaxSamples));
+  }
+  // A fixed step (dt), or the largest step of an adaptive one (dt_max), sets
+  // the fewest steps the run takes.
+  if (sc.run.has("t_end"))
+    for (const char* key : {"dt", "dt_max"})
+      if (sc.integrator.has(key) && !(sc.run["t_end"] / sc.integrator[key] <= kMaxSteps)) {
+        const YAML::Node it = root["integrator"];
+        v.error(it.IsMap() ? static_cast<const YAML::Node&>(it)[key] : YAML::Node(),
+                fmt::format("integrator.{}", key),
+                fmt::format("run.t_end / integrator.{} = {:g} / {:g} = {:.3g} steps, more than the "
+                            "{:g} a run may take (it would not end in weeks)",
+                            key, sc.run["t_end"], sc.integrator[key],
+                            sc.run["t_end"] / sc.integrator[key], kMaxSteps));
+      }
+
+  res["analysis"] = YAML::Node(YAML::NodeType::Map);
+  sc.analysis = v.section(root["analysis"], "analysis", analysis_schema(), res["analysis"]);
+  if (sc.analysis.has("growth_lo") && sc.analysis.has("growth_hi") &&
+      !(sc.analysis["growth_lo"] < sc.analysis["growth_hi"]))
+    v.error(static_cast<const YAML::Node&>(root["analysis"])["growth_hi"], "analysis.growth_hi",
+            fmt::format("{:g} must exceed growth_lo = {:g}", sc.analysis["growth_hi"],
+                        sc.analysis["growth_lo"]));
+
+  res["numerics"] = YAML::Node(YAML::NodeType::Map);
+  sc.numerics = v.section(root["numerics"], "numerics", numerics_schema(), res["numerics"]);
+
+  if (v.errors().empty()) {
+    sc.medium = Medium::from(sc.material, sc.fluid);
+    const Registry& reg = Registry::global();
+    auto probe = [&](const std::string& name, const Params& p, const YAML::Node& at,
+                     const std::string& path) {
+      try {
+        construct(*reg.find(name), p, sc.medium);
+      } catch (const std::exception& e) {
+        v.error(at, path, e.what());
+      }
+    };
+    for (std::size_t k = 0; k < sc.interactions.size(); ++k)
+      probe(sc.interactions[k].first, sc.interactions[k].second, interaction_keys[k],
+            "interactions." + sc.interactions[k].first);
+    probe(sc.domain_kind, sc.domain, root["domain"], "domain");
+    probe(sc.integrator_kind, sc.integrator, root["integrator"], "integrator");
+  }
+
+  if (!v.errors().empty()) {
+    std::string msg = fmt::format("{}: the scenario is not valid ({} problem{}):", source,
+                                  v.errors().size(), v.errors().size() == 1 ? "" : "s");
+    for (const auto& e : v.errors()) msg += "\n  " + e;
+    throw Error(msg);
+  }
+  sc.resolved = res;
+  return sc;
+}
+
+}  // namespace coagulum

@@ -1,0 +1,62 @@
+#pragma once
+#include <yaml-cpp/yaml.h>
+
+#include <cstddef>
+#include <cstdint>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "framework/api/medium.hpp"
+#include "framework/api/params.hpp"
+
+namespace coagulum {
+
+// A validated scenario: every section checked against its schema, defaults
+// filled in, plug-in names resolved in the registry.
+struct Scenario {
+  std::string source;  // the file it came from ("<built-in>" for the default)
+  std::string name;
+  std::uint64_t seed = 1;
+  Params material, fluid;
+  Medium medium;
+  std::string domain_kind;
+  Params domain;
+  std::vector<std::pair<std::string, Params>> interactions;  // in file order
+  std::string integrator_kind;
+  Params integrator;
+  Params run;
+  Params analysis;                            // the kinetic analysis (MODEL.md §4)
+  Params numerics;                            // how the forces are evaluated
+  std::vector<std::string> plugin_libraries;  // as resolved paths
+  YAML::Node resolved;                        // the whole scenario with defaults filled in
+
+  bool has_interaction(const std::string& name) const;
+  const Params& interaction(const std::string& name) const;
+};
+
+// Reads, overrides (`--set a.b=v`) and validates a scenario. All problems are
+// collected and thrown as one Error, each line naming file:line, key path and
+// what was expected.
+Scenario load_scenario(const std::string& path, const std::vector<std::string>& overrides = {});
+Scenario parse_scenario(const std::string& text, const std::string& source,
+                        const std::vector<std::string>& overrides = {});
+
+// The most bytes a scenario or sweep file may hold (4 MiB): such files are a
+// few kilobytes, and the YAML tree of a larger one takes hundreds of times its
+// size in memory.
+inline constexpr std::size_t kMaxInputFileBytes = std::size_t{4} << 20;
+
+// The text of a scenario or sweep file (`what` names it in messages), at most
+// kMaxInputFileBytes; reads no further, so an endless stream (/dev/zero) ends.
+std::string read_input_file(const std::string& path, const std::string& what);
+
+// The default scenario built into the program (scenarios/two_particles.yaml).
+const char* builtin_scenario_text();
+
+// Schemas of the fixed sections, for `coagulum plugins` and the docs.
+Schema run_schema();
+Schema analysis_schema();
+Schema numerics_schema();
+
+}  // namespace coagulum

@@ -1,0 +1,610 @@
+#include "framework/engine/scene.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#ifdef _OPENMP
+#include <omp.h>
+#else
+// Built without OpenMP (COAGULUM_OPENMP=OFF) the parallel regions are one thread's.
+static int omp_get_thread_num() { return 0; }
+static int omp_get_num_threads() { return 1; }
+#endif
+
+#include "framework/api/error.hpp"
+#include "framework/api/registry.hpp"
+#include "framework/config/scenario.hpp"
+
+namespace coagulum {
+
+Scene::Scene(Medium medium, std::unique_ptr<Domain> domain, std::unique_ptr<NormalProfile> profile,
+             std::vector<std::unique_ptr<ContactTerm>> contact_terms,
+             std::vector<std::unique_ptr<WallTerm>> wall_terms,
+             std::vector<std::unique_ptr<ParticleTerm>> particle_terms)
+    : medium_(medium),
+      domain_(std::move(domain)),
+      profile_(std::move(profile)),
+      contact_terms_(std::move(contact_terms)),
+      wall_terms_(std::move(wall_terms)),
+      particle_terms_(std::move(particle_terms)),
+      walls_(domain_->walls()),
+      mass_(medium.mass()),
+      inertia_(medium.inertia()) {
+  set_exact_drag(false);
+  cm_ = profile_->contact();
+  R2_ = 2 * medium_.R_p;
+  r2_max_ = (R2_ + profile_->range()) * (R2_ + profile_->range());
+  // In contact below (2 R_p + h_x)^2: the pair loop and end_step agree on it.
+  r2_hx_ = cm_ ? (R2_ + profile_->h_x()) * (R2_ + profile_->h_x()) : 0.0;
+  periodic_x_ = domain_->periodic_x();
+  Lx_ = domain_->Lx();
+  inv_Lx_ = periodic_x_ ? 1.0 / Lx_ : 0.0;
+  for (const auto& t : contact_terms_) {
+    history_offsets_.push_back(history_size_);
+    history_size_ += t->history_size();
+  }
+  if (history_size_ > kMaxHistory)
+    throw Error(fmt::format(
+        "the contact terms need {} history values per contact; at most {} are supported",
+        history_size_, kMaxHistory));
+  // Skin 0.2 R_p: at G = 6.4e4 s^-1 and dt = 1e-10 s the fastest particle needs
+  // over a hundred steps to cross half of it.
+  const double r_cut = 2 * medium_.R_p + std::max(profile_->range(), profile_->h_x());
+  // end_step looks only at the near entries: those that can reach contact
+  // (2 R_p + h_x) before the next build.
+  const double skin = 0.2 * medium_.R_p;
+  const double r_near = profile_->contact() ? 2 * medium_.R_p + profile_->h_x() + skin : 0.0;
+  neighbors_.configure(r_cut, skin, domain_->periodic_x(), domain_->Lx(), domain_->shear_rate(),
+                       r_near);
+}
+
+std::unique_ptr<Scene> Scene::build(const Scenario& sc, bool place) {
+  const Registry& reg = Registry::global();
+  auto make_err = [&](const std::string& name, const std::exception& e) {
+    return Error(fmt::format("{}: interactions.{}: {}", sc.source, name, e.what()));
+  };
+  std::vector<std::unique_ptr<NormalTerm>> normal;
+  std::unique_ptr<ContactModel> contact;
+  std::vector<std::unique_ptr<ContactTerm>> contact_terms;
+  std::vector<std::unique_ptr<WallTerm>> walls;
+  std::vector<std::unique_ptr<ParticleTerm>> particles;
+  for (const auto& [name, params] : sc.interactions) {
+    const PluginInfo* info = reg.find(name);
+    try {
+      switch (info->kind) {
+        case PluginKind::normal:
+          normal.push_back(reg.make<NormalTerm>(name, params, sc.medium));
+          break;
+        case PluginKind::contact: contact = reg.make<ContactModel>(name, params, sc.medium); break;
+        case PluginKind::contact_term:
+          contact_terms.push_back(reg.make<ContactTerm>(name, params, sc.medium));
+          break;
+        case PluginKind::wall: walls.push_back(reg.make<WallTerm>(name, params, sc.medium)); break;
+        case PluginKind::particle:
+          particles.push_back(reg.make<ParticleTerm>(name, params, sc.medium));
+          break;
+        default: break;
+      }
+    } catch (const Error& e) {
+      throw make_err(name, e);
+    }
+  }
+  std::unique_ptr<NormalProfile> profile;
+  try {
+    profile = std::make_unique<NormalProfile>(std::move(normal), std::move(contact));
+  } catch (const Error& e) {
+    throw Error(fmt::format("{}: interactions: {}", sc.source, e.what()));
+  }
+  profile->tabulate(static_cast<int>(sc.numerics["pair_table"]), 2 * sc.medium.R_p);
+  std::unique_ptr<Domain> domain;
+  try {
+    domain = reg.make<Domain>(sc.domain_kind, sc.domain, sc.medium);
+  } catch (const Error& e) {
+    throw Error(fmt::format("{}: domain: {}", sc.source, e.what()));
+  }
+  auto scene =
+      std::make_unique<Scene>(sc.medium, std::move(domain), std::move(profile),
+                              std::move(contact_terms), std::move(walls), std::move(particles));
+  if (place) {
+    try {
+      scene->domain().initialize(scene->state, sc.seed);
+    } catch (const Error& e) {
+      throw Error(fmt::format("{}: domain: {}", sc.source, e.what()));
+    }
+    scene->sort_spatially();
+    scene->end_step();
+  }
+  return scene;
+}
+
+void Scene::sort_spatially() {
+  State& s = state;
+  const std::size_t n = s.size();
+  if (n < 2) return;
+  // Bands in y as high as a neighbour-list cell, by x within a band: the
+  // neighbours of a particle then lie within a few bands of it in memory, and
+  // stay there under a shear along x.
+  const double band = 2 * medium_.R_p + std::max(profile_->range(), profile_->h_x());
+  const double y_lo = s.y.minCoeff();
+  std::vector<std::uint32_t> order(n);
+  for (std::size_t i = 0; i < n; ++i) order[i] = static_cast<std::uint32_t>(i);
+  auto key = [&](std::uint32_t i) { return std::floor((s.y[i] - y_lo) / band); };
+  std::sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) {
+    const double ka = key(a), kb = key(b);
+    return ka != kb ? ka < kb : s.x[a] < s.x[b];
+  });
+  State sorted;
+  sorted.resize(n);
+  sorted.t = s.t;
+  for (std::size_t k = 0; k < n; ++k) {
+    const std::uint32_t i = order[k];
+    sorted.x[k] = s.x[i];
+    sorted.y[k] = s.y[i];
+    sorted.vx[k] = s.vx[i];
+    sorted.vy[k] = s.vy[i];
+    sorted.omega[k] = s.omega[i];
+  }
+  s = std::move(sorted);
+}
+
+Scene::LinearDrag Scene::linear_drag() const {
+  LinearDrag d;
+  for (const auto& t : particle_terms_) {
+    d.c_v += t->translational_coefficient();
+    d.c_w += t->rotational_coefficient();
+  }
+  return d;
+}
+
+void Scene::set_exact_drag(bool on) {
+  exact_drag_ = on;
+  force_particle_terms_.clear();
+  fused_cv_ = fused_cw_ = 0;
+  double u0 = 0;
+  const bool linear_flow = domain_->linear_shear_flow(u0);
+  flow_G_ = domain_->shear_rate();
+  flow_u0_ = u0;
+  for (const auto& t : particle_terms_) {
+    const double cv = t->translational_coefficient(), cw = t->rotational_coefficient();
+    const bool linear = cv != 0 || cw != 0;
+    if (on && linear) continue;  // the integrator's
+    if (linear && linear_flow) {
+      fused_cv_ += cv;
+      fused_cw_ += cw;
+    } else {
+      force_particle_terms_.push_back(t.get());
+    }
+  }
+}
+
+void Scene::ensure_neighbors(const State& s) const {
+  neighbors_.ensure(s);
+  if (slots_build_ == neighbors_.builds()) return;
+  slots_build_ = neighbors_.builds();
+  pair_slot_.assign(neighbors_.pairs(), -1);
+  const std::uint32_t* base = neighbors_.begin(0);
+  for (std::size_t k = 0; k < contacts_.size(); ++k) {
+    const Contact& c = contacts_[k];
+    if (c.i >= neighbors_.rows()) continue;
+    const std::uint32_t* p = std::lower_bound(neighbors_.begin(c.i), neighbors_.end(c.i), c.j);
+    // A contact no longer in the list has moved apart by more than the skin:
+    // it is not evaluated, and end_step drops it.
+    if (p != neighbors_.end(c.i) && *p == c.j) pair_slot_[p - base] = static_cast<std::int32_t>(k);
+  }
+}
+
+// Every pair whose centre distance is below 2 R_p + range (range at most the
+// profile's range).
+template <class Visit>
+void Scene::for_each_pair(const State& s, double range, Visit&& visit) const {
+  ensure_neighbors(s);
+  const double r_max = 2 * medium_.R_p + range;
+  const double r2_max = r_max * r_max;
+  for (std::size_t i = 0; i < neighbors_.rows(); ++i)
+    for (const std::uint32_t* p = neighbors_.begin(i); p != neighbors_.end(i); ++p) {
+      const std::size_t j = *p;
+      double dx, dy;
+      separation(s, i, j, dx, dy);
+      const double r2 = dx * dx + dy * dy;
+      if (r2 < r2_max) visit(i, j, dx, dy, std::sqrt(r2));
+    }
+}
+
+namespace {
+// Relative motion at the contact point. The contact point divides the centre
+// line in the ratio of the radii, so each lever arm is r/2 for equal particles:
+// rigid rotation of a pair then gives exactly zero slip.
+PairKinematics kinematics(const State& s, std::size_t i, std::size_t j, double nx, double ny,
+                          double lever, double R_star) {
+  const double tx = -ny, ty = nx;
+  const double rvx = s.vx[i] - s.vx[j], rvy = s.vy[i] - s.vy[j];
+  PairKinematics k;
+  k.vn = rvx * nx + rvy * ny;
+  k.vs = rvx * tx + rvy * ty + lever * (s.omega[i] + s.omega[j]);
+  k.vL = -R_star * (s.omega[i] - s.omega[j]);
+  return k;
+}
+}  // namespace
+
+void Scene::particle_forces(const State& s, std::size_t begin, std::size_t end, Forces& f) const {
+  const double w_F = domain_->fluid_rotation();
+  if (fused_cv_ != 0 || fused_cw_ != 0)
+    for (std::size_t i = begin; i < end; ++i) {
+      f.fx[i] += fused_cv_ * (flow_G_ * s.y[i] + flow_u0_ - s.vx[i]);
+      f.fy[i] -= fused_cv_ * s.vy[i];
+      f.torque[i] += fused_cw_ * (w_F - s.omega[i]);
+    }
+  if (!force_particle_terms_.empty())
+    for (std::size_t i = begin; i < end; ++i) {
+      ParticleSample p{s.vx[i], s.vy[i], s.omega[i], 0, 0, w_F};
+      domain_->fluid_velocity(s.x[i], s.y[i], p.ux, p.uy);
+      for (const ParticleTerm* t : force_particle_terms_) t->add(p, f.fx[i], f.fy[i], f.torque[i]);
+    }
+  for (const auto& term : wall_terms_) {
+    const double range = term->range();
+    for (const Wall& w : walls_)
+      for (std::size_t i = begin; i < end; ++i) {
+        const double H = w.side * (s.y[i] - w.y) - medium_.R_p;
+        if (H < range) f.fy[i] += w.side * term->force(H);
+      }
+  }
+}
+
+void Scene::compute(const State& s, const double* hist, Forces& f, double* hist_rate) const {
+  ++rhs_evaluations_;
+  const std::size_t n = s.size();
+  if (hist_rate) std::fill(hist_rate, hist_rate + history.size(), 0.0);
+  const bool pairs = has_pair_terms();
+  if (pairs) ensure_neighbors(s);
+  const std::size_t rows = pairs ? neighbors_.rows() : 0;
+#ifdef _OPENMP
+  const int threads = n >= 512 ? omp_get_max_threads() : 1;
+#else
+  const int threads = 1;
+#endif
+  if (threads == 1) {
+    f.reset(n);
+    particle_forces(s, 0, n, f);
+    pair_rows(s, 0, rows, hist, hist_rate, f);
+    return;
+  }
+  // Each thread sums the pairs of a contiguous share of the rows into its own
+  // buffer; then each thread adds, for its share of the particles, the
+  // particle and wall forces and the buffers in thread order. A run is so
+  // reproducible at a given thread count and differs across thread counts
+  // only by round-off. The team may be smaller than asked for
+  // (OMP_THREAD_LIMIT, a nested region, dynamic adjustment): only the buffers
+  // of the threads that ran are added.
+  thread_forces_.resize(static_cast<std::size_t>(threads));
+  f.fx.resize(static_cast<Eigen::Index>(n));
+  f.fy.resize(static_cast<Eigen::Index>(n));
+  f.torque.resize(static_cast<Eigen::Index>(n));
+#pragma omp parallel num_threads(threads)
+  {
+    const auto me = static_cast<std::size_t>(omp_get_thread_num());
+    const auto team = static_cast<std::size_t>(omp_get_num_threads());
+    auto share = [&](std::size_t total, std::size_t k) { return total * k / team; };
+    // Rows shared by their cost (a pair in contact costs many pairs out of
+    // contact), from the contact list alone, so that the split and with it
+    // the sums depend only on the state.
+    auto row_cut = [&](std::size_t k) {
+      if (row_cost_.size() != rows + 1) return share(rows, k);
+      const double goal = row_cost_.back() * static_cast<double>(k) / static_cast<double>(team);
+      return static_cast<std::size_t>(std::lower_bound(row_cost_.begin(), row_cost_.end(), goal) -
+                                      row_cost_.begin());
+    };
+    Forces& mine = thread_forces_[me];
+    mine.reset(n);
+    pair_rows(s, me == 0 ? 0 : row_cut(me), me + 1 == team ? rows : row_cut(me + 1), hist,
+              hist_rate, mine);
+#pragma omp barrier
+    const std::size_t lo = share(n, me), hi = share(n, me + 1);
+    for (std::size_t i = lo; i < hi; ++i) f.fx[i] = f.fy[i] = f.torque[i] = 0;
+    particle_forces(s, lo, hi, f);
+    for (std::size_t t = 0; t < team; ++t) {
+      const Forces& b = thread_forces_[t];
+      for (std::size_t i = lo; i < hi; ++i) {
+        f.fx[i] += b.fx[i];
+        f.fy[i] += b.fy[i];
+        f.torque[i] += b.torque[i];
+      }
+    }
+  }
+}
+
+// The pairs of neighbour rows [begin, end): the joined normal force, and in
+// contact the contact sub-models with their history.
+void Scene::pair_rows(const State& s, std::size_t begin, std::size_t end, const double* hist,
+                      double* hist_rate, Forces& f) const {
+  static const double zeros[kMaxHistory] = {};
+  if (begin >= end) return;
+  const std::uint32_t* base = neighbors_.begin(0);
+  const ContactConstants* cc = cm_ ? &cm_->constants() : nullptr;
+  double* fx = f.fx.data();
+  double* fy = f.fy.data();
+  double* tq = f.torque.data();
+  // Locals, not members: the stores to the force arrays could otherwise be
+  // taken to change them, and every pair would reload them.
+  const NormalProfile::PairTable table = profile_->pair_table();
+  const double r2_max = r2_max_, r2_hx = r2_hx_, L = Lx_, inv_L = inv_Lx_;
+  const bool periodic = periodic_x_;
+  const double* x = s.x.data();
+  const double* y = s.y.data();
+  for (std::size_t i = begin; i < end; ++i) {
+    const std::uint32_t* row_end = neighbors_.end(i);
+    for (const std::uint32_t* p = neighbors_.begin(i); p != row_end; ++p) {
+      const std::size_t j = *p;
+      double dx = x[j] - x[i];
+      const double dy = y[j] - y[i];
+      if (periodic) dx = nearest_image(dx, L, inv_L);
+      const double r2 = dx * dx + dy * dy;
+      if (r2 >= r2_max) continue;
+      if (r2 >= r2_hx) {  // not in contact: the normal force alone
+        const double G = table(r2);
+        fx[i] -= G * dx;
+        fy[i] -= G * dy;
+        fx[j] += G * dx;
+        fy[j] += G * dy;
+        continue;
+      }
+      const double r = std::sqrt(r2);
+      const double h = r - R2_;
+      const double inv_r = 1.0 / r;
+      const double nx = dx * inv_r, ny = dy * inv_r;
+      double Fn, Ft = 0, Mi = 0, Mj = 0;
+      {
+        // The geometry end_step computed for this pair at this very state, or anew.
+        const std::int32_t slot = pair_slot_[static_cast<std::size_t>(p - base)];
+        const bool cached = slot >= 0 && static_cast<std::size_t>(slot) < geom_cache_.size() &&
+                            geom_cache_[static_cast<std::size_t>(slot)].h == h;
+        const ContactGeom g =
+            cached ? geom_cache_[static_cast<std::size_t>(slot)] : cm_->geometry(h);
+        const double lever = 0.5 * r;
+        const PairKinematics k = kinematics(s, i, j, nx, ny, lever, cc->R_star);
+        const double* hp = zeros;
+        double* rp = nullptr;
+        if (history_size_ > 0) {
+          if (slot >= 0) {
+            const std::size_t off = static_cast<std::size_t>(slot) * history_size_;
+            hp = hist + off;
+            if (hist_rate) rp = hist_rate + off;
+          }
+        }
+        PairForce pf;
+        for (std::size_t t = 0; t < contact_terms_.size(); ++t) {
+          const int off = history_offsets_[t];
+          contact_terms_[t]->add(g, *cc, k, hp + off, pf);
+          if (rp) contact_terms_[t]->history_rate(g, *cc, k, hp + off, rp + off);
+        }
+        Fn = g.F_ne + pf.Fn;
+        Ft = pf.Ft;
+        Mi = lever * Ft + pf.M_i;
+        Mj = lever * Ft + pf.M_j;
+      }
+      const double tx = -ny, ty = nx;
+      const double ex = -Fn * nx + Ft * tx, ey = -Fn * ny + Ft * ty;  // on i
+      fx[i] += ex;
+      fy[i] += ey;
+      fx[j] -= ex;
+      fy[j] -= ey;
+      tq[i] += Mi;
+      tq[j] += Mj;
+    }
+  }
+}
+
+bool Scene::end_step() {
+  const ContactModel* cm = profile_->contact();
+  if (!cm) return false;
+  ensure_neighbors(state);
+  const double R2 = 2 * medium_.R_p;
+  const auto H = static_cast<std::size_t>(history_size_);
+  const ContactConstants& cc = cm->constants();
+  const std::uint32_t* base = neighbors_.begin(0);
+  const std::vector<std::uint32_t>& near = neighbors_.near();
+  const std::vector<std::uint32_t>& near_rows = neighbors_.near_rows();
+  const std::size_t n_near = near.size();
+  // Three passes over the near entries (those that can be in contact), each
+  // thread over its own contiguous share: mark the entries in contact and
+  // count them; place each thread's contacts after those of the threads
+  // before it; then fill in contacts, histories (carried over through the
+  // entry's slot, new ones at zero) and the projection of the springs. The
+  // contacts come out in entry order at any thread count, exactly as one
+  // thread makes them. Scratch storage is kept between steps.
+  in_contact_.resize(n_near);
+#ifdef _OPENMP
+  const int threads = n_near >= 2048 ? omp_get_max_threads() : 1;
+#else
+  const int threads = 1;
+#endif
+  std::vector<std::size_t>& counts = end_step_counts_;
+  counts.assign(static_cast<std::size_t>(threads) + 1, 0);
+  std::vector<Contact>& now = next_contacts_;
+  std::vector<double>& hist = next_history_;
+  int any_changed = 0;
+  auto mark = [&](std::size_t lo, std::size_t hi) {
+    std::size_t c = 0;
+    for (std::size_t e = lo; e < hi; ++e) {
+      const std::size_t i = near_rows[e], j = base[near[e]];
+      double dx, dy;
+      separation(state, i, j, dx, dy);
+      const bool in = dx * dx + dy * dy < r2_hx_;  // the pair loop's test
+      in_contact_[e] = in;
+      c += in;
+    }
+    return c;
+  };
+  auto fill = [&](std::size_t lo, std::size_t hi, std::size_t k) {
+    bool changed = false;
+    for (std::size_t e = lo; e < hi; ++e) {
+      std::int32_t& slot = pair_slot_[near[e]];
+      if (!in_contact_[e]) {
+        slot = -1;
+        continue;
+      }
+      const std::size_t i = near_rows[e], j = base[near[e]];
+      Contact c{static_cast<std::uint32_t>(i), static_cast<std::uint32_t>(j), k * H};
+      double* hp0 = hist.data() + c.offset;
+      if (slot >= 0)
+        std::copy(history.begin() + static_cast<std::ptrdiff_t>(slot * H),
+                  history.begin() + static_cast<std::ptrdiff_t>((slot + 1) * H), hp0);
+      else {
+        std::fill(hp0, hp0 + H, 0.0);
+        changed = true;
+      }
+      if (H > 0) {
+        double dx, dy;
+        separation(state, i, j, dx, dy);
+        const double r = std::sqrt(dx * dx + dy * dy);
+        const ContactGeom g = cm->geometry(r - R2);
+        geom_cache_[k] = g;  // the pair loop at this state reuses it
+        const PairKinematics kin = kinematics(state, i, j, dx / r, dy / r, 0.5 * r, cc.R_star);
+        for (std::size_t t = 0; t < contact_terms_.size(); ++t) {
+          double* hp = hp0 + history_offsets_[t];
+          const int m = contact_terms_[t]->history_size();
+          std::array<double, kMaxHistory> before;
+          std::copy(hp, hp + m, before.begin());
+          contact_terms_[t]->project_history(g, cc, kin, hp);
+          if (!std::equal(hp, hp + m, before.begin())) changed = true;
+        }
+      }
+      now[k] = c;
+      slot = static_cast<std::int32_t>(k);
+      ++k;
+    }
+    return changed;
+  };
+  if (threads == 1) {
+    const std::size_t total = mark(0, n_near);
+    now.resize(total);
+    hist.resize(total * H);
+    geom_cache_.resize(H > 0 ? total : 0);
+    any_changed = fill(0, n_near, 0);
+  } else {
+#pragma omp parallel num_threads(threads) reduction(| : any_changed)
+    {
+      const auto me = static_cast<std::size_t>(omp_get_thread_num());
+      const auto team = static_cast<std::size_t>(omp_get_num_threads());
+      const std::size_t lo = n_near * me / team, hi = n_near * (me + 1) / team;
+      counts[me + 1] = mark(lo, hi);
+#pragma omp barrier
+#pragma omp single
+      {
+        for (std::size_t t = 1; t <= team; ++t) counts[t] += counts[t - 1];
+        now.resize(counts[team]);
+        hist.resize(counts[team] * H);
+        geom_cache_.resize(H > 0 ? counts[team] : 0);
+      }
+      any_changed |= fill(lo, hi, counts[me]);
+    }
+  }
+  bool changed = any_changed != 0;
+  if (now.size() != contacts_.size()) changed = true;
+  std::swap(contacts_, next_contacts_);
+  std::swap(history, next_history_);
+  update_row_cost();
+  return changed;
+}
+
+void Scene::update_row_cost() {
+  // Prefix sums of the cost of each row: one, plus kContactCost per contact.
+  constexpr double kContactCost = 10;
+  const std::size_t n = state.size();
+  row_cost_.assign(n + 1, 0.0);
+  for (const Contact& c : contacts_)
+    if (c.i < n) row_cost_[c.i + 1] += kContactCost;
+  for (std::size_t i = 0; i < n; ++i) row_cost_[i + 1] += row_cost_[i] + 1.0;
+}
+
+void Scene::restore_contacts(std::vector<Contact> contacts, std::vector<double> hist) {
+  const std::size_t h = static_cast<std::size_t>(history_size_);
+  if (hist.size() != contacts.size() * h)
+    throw Error(fmt::format("restoring contacts: {} history values for {} contacts of {} each",
+                            hist.size(), contacts.size(), h));
+  for (const Contact& c : contacts)
+    if (c.i >= c.j || c.j >= state.size() || c.offset + h > hist.size())
+      throw Error(
+          fmt::format("restoring contacts: pair ({}, {}) at offset {} does not fit {} "
+                      "particles",
+                      c.i, c.j, c.offset, state.size()));
+  for (std::size_t k = 0; k < contacts.size(); ++k)
+    if (contacts[k].offset != k * h)
+      throw Error(fmt::format("restoring contacts: contact {} at offset {}, expected {}", k,
+                              contacts[k].offset, k * h));
+  contacts_ = std::move(contacts);
+  history = std::move(hist);
+  slots_build_ = ~std::uint64_t{0};  // remap on the next evaluation
+  geom_cache_.clear();
+  update_row_cost();
+}
+
+void Scene::pack(double* y) const {
+  const std::size_t n = state.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    y[i] = state.x[i];
+    y[n + i] = state.y[i];
+    y[2 * n + i] = state.vx[i];
+    y[3 * n + i] = state.vy[i];
+    y[4 * n + i] = state.omega[i];
+  }
+  std::copy(history.begin(), history.end(), y + 5 * n);
+}
+
+void Scene::unpack(const double* y) {
+  const std::size_t n = state.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    state.x[i] = y[i];
+    state.y[i] = y[n + i];
+    state.vx[i] = y[2 * n + i];
+    state.vy[i] = y[3 * n + i];
+    state.omega[i] = y[4 * n + i];
+  }
+  std::copy(y + 5 * n, y + 5 * n + history.size(), history.begin());
+}
+
+void Scene::rhs(double t, const double* y, double* ydot) const {
+  const std::size_t n = state.size();
+  State s;
+  s.resize(n);
+  s.t = t;
+  for (std::size_t i = 0; i < n; ++i) {
+    s.x[i] = y[i];
+    s.y[i] = y[n + i];
+    s.vx[i] = y[2 * n + i];
+    s.vy[i] = y[3 * n + i];
+    s.omega[i] = y[4 * n + i];
+  }
+  Forces f;
+  compute(s, y + 5 * n, f, ydot + 5 * n);
+  for (std::size_t i = 0; i < n; ++i) {
+    ydot[i] = s.vx[i];
+    ydot[n + i] = s.vy[i];
+    ydot[2 * n + i] = f.fx[i] / mass_;
+    ydot[3 * n + i] = f.fy[i] / mass_;
+    ydot[4 * n + i] = f.torque[i] / inertia_;
+  }
+}
+
+double Scene::potential_energy(const State& s) const {
+  double U = 0;
+  for (const auto& term : wall_terms_)
+    for (const Wall& w : walls_)
+      for (std::size_t i = 0; i < s.size(); ++i) {
+        const double H = w.side * (s.y[i] - w.y) - medium_.R_p;
+        if (H < term->range()) U += term->energy(H);
+      }
+  if (has_pair_terms())
+    for_each_pair(s, profile_->range(), [&](std::size_t, std::size_t, double, double, double r) {
+      U += profile_->energy(r - 2 * medium_.R_p);
+    });
+  return U;
+}
+
+double Scene::kinetic_energy(const State& s) const {
+  return 0.5 * mass_ * (s.vx.square() + s.vy.square()).sum() +
+         0.5 * inertia_ * s.omega.square().sum();
+}
+
+}  // namespace coagulum

@@ -1,0 +1,174 @@
+#pragma once
+#include <cmath>
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "framework/api/domain.hpp"
+#include "framework/api/state.hpp"
+#include "framework/api/terms.hpp"
+#include "framework/engine/neighbors.hpp"
+#include "framework/engine/profile.hpp"
+
+namespace coagulum {
+
+struct Scenario;
+
+// Forces and torques on every particle (N, N m).
+struct Forces {
+  Eigen::ArrayXd fx, fy, torque;
+  void reset(std::size_t n) {
+    const auto m = static_cast<Eigen::Index>(n);
+    fx.setZero(m);
+    fy.setZero(m);
+    torque.setZero(m);
+  }
+};
+
+// A pair in contact (h < h_x at the last accepted step) and where its history
+// lives in the history vector.
+struct Contact {
+  std::uint32_t i = 0, j = 0;
+  std::size_t offset = 0;
+};
+
+// A scene: the state plus exactly the plug-ins its scenario composes.
+class Scene {
+ public:
+  // Builds the composition; places the particles when `place` is set (then
+  // sorts them spatially, sort_spatially).
+  static std::unique_ptr<Scene> build(const Scenario& sc, bool place = true);
+
+  Scene(Medium medium, std::unique_ptr<Domain> domain, std::unique_ptr<NormalProfile> profile,
+        std::vector<std::unique_ptr<ContactTerm>> contact_terms,
+        std::vector<std::unique_ptr<WallTerm>> wall_terms,
+        std::vector<std::unique_ptr<ParticleTerm>> particle_terms);
+
+  const Medium& medium() const { return medium_; }
+  const Domain& domain() const { return *domain_; }
+  const NormalProfile& profile() const { return *profile_; }
+  const std::vector<std::unique_ptr<ParticleTerm>>& particle_terms() const {
+    return particle_terms_;
+  }
+  const std::vector<std::unique_ptr<WallTerm>>& wall_terms() const { return wall_terms_; }
+
+  // The linear drag of the particle terms (stokes_drag, fluid_torque): summed
+  // coefficients c_v (N s m^-1) and c_w (N m s) of F = c_v (u - v) and
+  // M = c_w (w_F - w), for schemes that integrate it exactly.
+  struct LinearDrag {
+    double c_v = 0, c_w = 0;
+  };
+  LinearDrag linear_drag() const;
+  // When on, compute leaves out every particle term that reports a drag
+  // coefficient (the integrator treats that drag itself); terms reporting none
+  // stay in the forces.
+  void set_exact_drag(bool on);
+  bool exact_drag() const { return exact_drag_; }
+  bool has_pair_terms() const { return profile_->has_noncontact() || profile_->contact(); }
+
+  State state;
+  // Contact history: integrated state, laid out per contact (history_size() each).
+  std::vector<double> history;
+  const std::vector<Contact>& contacts() const { return contacts_; }
+  int history_size() const { return history_size_; }
+
+  // The right-hand side: forces and torques at state s with history hist, and
+  // the history rates (when hist_rate is not null). Counts one evaluation.
+  void compute(const State& s, const double* hist, Forces& f, double* hist_rate) const;
+
+  // Renumbers the particles so that neighbours in space are near in memory
+  // (bands in y, by x within a band). Only before contacts exist.
+  void sort_spatially();
+
+  // Between accepted steps only: create history for pairs that entered contact,
+  // drop it for those that left, project springs onto their limits. Returns true
+  // when the integrated state changed discontinuously (adaptive integrators
+  // re-initialise then).
+  bool end_step();
+  // Checkpoint restore: the contact list and history exactly as saved (after
+  // `state` has been restored). Throws Error when they do not fit the scene.
+  void restore_contacts(std::vector<Contact> contacts, std::vector<double> history);
+
+  // Flat state vector for generic ODE integrators:
+  // [x(N) y(N) vx(N) vy(N) omega(N) history(H)].
+  std::size_t flat_size() const { return 5 * state.size() + history.size(); }
+  void pack(double* y) const;
+  void unpack(const double* y);
+  void rhs(double t, const double* y, double* ydot) const;
+
+  std::uint64_t rhs_evaluations() const { return rhs_evaluations_; }
+  const NeighborList& neighbors() const { return neighbors_; }
+
+  // dx reduced to its nearest periodic image: dx / L rounded to an integer by
+  // truncation of +-0.5, which needs no rounding-mode instruction.
+  static double nearest_image(double dx, double L, double inv_L) {
+    const double q = dx * inv_L;
+    return dx - L * static_cast<double>(static_cast<std::int64_t>(q + (q >= 0 ? 0.5 : -0.5)));
+  }
+  // Separation vector from i to j under the domain's periodicity.
+  void separation(const State& s, std::size_t i, std::size_t j, double& dx, double& dy) const {
+    dx = s.x[j] - s.x[i];
+    dy = s.y[j] - s.y[i];
+    if (periodic_x_) dx = nearest_image(dx, Lx_, inv_Lx_);
+  }
+  // Total potential energy (pair + wall) of state s, J.
+  double potential_energy(const State& s) const;
+  double kinetic_energy(const State& s) const;
+
+ private:
+  // The pairs of neighbour rows [begin, end) into f.
+  void pair_rows(const State& s, std::size_t begin, std::size_t end, const double* hist,
+                 double* hist_rate, Forces& f) const;
+  // Particle (fluid) and wall forces on particles [begin, end), added to f.
+  void particle_forces(const State& s, std::size_t begin, std::size_t end, Forces& f) const;
+  // The neighbour list for state s, with pair_slot_ matching it.
+  void ensure_neighbors(const State& s) const;
+  template <class Visit>
+  void for_each_pair(const State& s, double range, Visit&& visit) const;
+
+  Medium medium_;
+  std::unique_ptr<Domain> domain_;
+  std::unique_ptr<NormalProfile> profile_;
+  std::vector<std::unique_ptr<ContactTerm>> contact_terms_;
+  std::vector<int> history_offsets_;  // per contact term
+  std::vector<std::unique_ptr<WallTerm>> wall_terms_;
+  std::vector<std::unique_ptr<ParticleTerm>> particle_terms_;
+  std::vector<const ParticleTerm*> force_particle_terms_;  // evaluated through add()
+  // The drag of the linear terms compute evaluates, fused into one loop in a
+  // linear shear flow u = (G y + u0, 0).
+  double fused_cv_ = 0, fused_cw_ = 0, flow_G_ = 0, flow_u0_ = 0;
+  bool exact_drag_ = false;
+  // Pair-loop constants, fixed at set-up.
+  const ContactModel* cm_ = nullptr;
+  double R2_ = 0, r2_max_ = 0, r2_hx_ = 0;
+  std::vector<Wall> walls_;
+  int history_size_ = 0;
+  std::vector<Contact> contacts_;
+  // Per neighbour-list entry: the number of its contact in contacts_, or -1.
+  // Remapped from contacts_ whenever the list is rebuilt (slots_build_ is the
+  // list build it matches), so the pair loop finds a history without a lookup.
+  mutable std::vector<std::int32_t> pair_slot_;
+  mutable std::uint64_t slots_build_ = ~std::uint64_t{0};
+  // Scratch for end_step, kept to avoid allocating every step.
+  std::vector<Contact> next_contacts_;
+  std::vector<double> next_history_;
+  std::vector<char> in_contact_;  // per near entry
+  // Per contact: the geometry end_step computed (when the contact terms keep
+  // history); the pair loop reuses it when it meets the pair at the same h.
+  std::vector<ContactGeom> geom_cache_;
+  // Prefix sums of the pair loop's cost per neighbour row, from the contact
+  // list (update_row_cost): how the threads share the rows.
+  std::vector<double> row_cost_;
+  void update_row_cost();
+  std::vector<std::size_t> end_step_counts_;
+  bool periodic_x_ = false;
+  double Lx_ = 0, inv_Lx_ = 0;
+  double mass_ = 0, inertia_ = 0;
+  mutable std::uint64_t rhs_evaluations_ = 0;
+  static constexpr int kMaxHistory = 16;
+  mutable NeighborList neighbors_;
+  mutable std::vector<Forces> thread_forces_;  // rebuilt lazily for whatever state is evaluated
+};
+
+}  // namespace coagulum

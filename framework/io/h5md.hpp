@@ -1,0 +1,152 @@
+#pragma once
+// Output files: the H5MD trajectory (trajectory.h5) and the checkpoint
+// (checkpoint.h5), both HDF5. The trajectory layout is a contract that scripts
+// rely on:
+//
+//   /h5md                      attrs version = [1, 1]
+//     author                   attr name
+//     creator                  attrs name = "coagulum", version
+//   /particles/all/box         attrs dimension = 2, boundary = [periodic|none, none];
+//                              dataset edges = [L, L/2] (absent for an unbounded domain)
+//   /particles/all/position    step int64 [T], time float64 [T], value float64 [T, N, 2]
+//                              (x wrapped into [0, L) when x is periodic)
+//   /particles/all/velocity    step, time, value float64 [T, N, 2]
+//   /particles/all/aggregate   step, time, value int32 [T, N] (component id per particle)
+//   /observables/{n_p, n_p2, n_aggregates, largest_aggregate}
+//                              step, time, value int64 [T]
+//   /parameters                scenario_yaml (the resolved scenario), version (strings);
+//                              committed int64 [2]: how many observable samples and
+//                              particle frames are complete on disk (files of
+//                              earlier versions: attrs samples, frames);
+//                              attr run_id (string): the run that wrote the file
+//
+// Every series is an extensible chunked dataset, appended sample by sample; the
+// file is flushed after each sample and only then are the counts in
+// /parameters raised, so a writer killed at any moment leaves a file that reads
+// back up to its last complete sample (the reader takes the smaller of the
+// counts and the dataset extents). The file is written in SWMR mode: readers
+// may open it while it is written (TrajectoryReader does so always).
+#include <Eigen/Core>
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "framework/analysis/analysis.hpp"
+#include "framework/api/state.hpp"
+#include "framework/engine/scene.hpp"
+
+namespace coagulum {
+
+struct TrajectoryHeader {
+  std::size_t particles = 0;
+  bool periodic_x = false;  // shear cell: periodic in x, walls in y
+  double Lx = 0, Ly = 0;    // box edges, written when periodic_x
+  std::string scenario_yaml;
+  std::string author = "unknown";
+  std::string run_id;  // written as /parameters@run_id when not empty
+};
+
+class TrajectoryWriter {
+ public:
+  // Creates `path`, replacing any file there. Throws an Error naming the file
+  // and the reason when it cannot be created.
+  TrajectoryWriter(const std::string& path, const TrajectoryHeader& header);
+  // Reopens an existing trajectory for appending, after cutting every series
+  // back to its first `samples` observable samples and `frames` particle
+  // frames. Throws when the file holds fewer. A non-empty scenario_yaml
+  // replaces the stored one (a resumed run may have moved run.t_end).
+  static std::unique_ptr<TrajectoryWriter> reopen(const std::string& path, std::size_t samples,
+                                                  std::size_t frames,
+                                                  const std::string& scenario_yaml = {});
+  ~TrajectoryWriter();
+  TrajectoryWriter(const TrajectoryWriter&) = delete;
+  TrajectoryWriter& operator=(const TrajectoryWriter&) = delete;
+
+  // One particle frame: positions, velocities, component ids (labels.size() == N).
+  void append_frame(std::int64_t step, double t, const State& s, const std::vector<int>& labels);
+  // One sample of the observables.
+  void append_observables(std::int64_t step, double t, const ClusterStats& c);
+  // Makes everything appended so far durable: flushes, then records the counts.
+  void commit();
+  // Closes the file; throws on failure. A writer that failed once refuses
+  // further writes and is closed quietly by the destructor.
+  void close();
+
+  std::size_t samples() const { return samples_; }
+  std::size_t frames() const { return frames_; }
+  const std::string& path() const { return path_; }
+
+ private:
+  struct Impl;
+  TrajectoryWriter(std::string path, std::unique_ptr<Impl> impl);
+  template <class F>
+  void guarded(const char* what, F&& f);
+  std::string path_;
+  std::unique_ptr<Impl> impl_;
+  std::size_t samples_ = 0, frames_ = 0;                  // committed
+  std::size_t pending_samples_ = 0, pending_frames_ = 0;  // appended
+  bool failed_ = false;
+};
+
+class TrajectoryReader {
+ public:
+  explicit TrajectoryReader(const std::string& path);
+  ~TrajectoryReader();
+  TrajectoryReader(const TrajectoryReader&) = delete;
+  TrajectoryReader& operator=(const TrajectoryReader&) = delete;
+
+  std::size_t particles() const { return particles_; }
+  std::size_t frames() const { return frames_; }    // particle frames readable
+  std::size_t samples() const { return samples_; }  // observable samples readable
+  bool periodic_x() const { return periodic_x_; }
+  double Lx() const { return Lx_; }
+  double Ly() const { return Ly_; }
+  std::string scenario_yaml() const;
+  std::string version() const;
+  std::string creator_version() const;
+  std::string run_id() const;  // empty when the file has none
+
+  std::vector<std::int64_t> frame_steps() const;
+  std::vector<double> frame_times() const;
+  void positions(std::size_t frame, Eigen::ArrayXd& x, Eigen::ArrayXd& y) const;
+  void velocities(std::size_t frame, Eigen::ArrayXd& vx, Eigen::ArrayXd& vy) const;
+  std::vector<int> aggregates(std::size_t frame) const;
+
+  std::vector<std::int64_t> observable_steps() const;
+  std::vector<double> observable_times() const;
+  // name: n_p, n_p2, n_aggregates or largest_aggregate.
+  std::vector<std::int64_t> observable(const std::string& name) const;
+
+ private:
+  struct Impl;
+  std::string path_;
+  std::unique_ptr<Impl> impl_;
+  std::size_t particles_ = 0, frames_ = 0, samples_ = 0;
+  bool periodic_x_ = false;
+  double Lx_ = 0, Ly_ = 0;
+};
+
+// Everything a run needs to continue exactly where it stopped.
+struct Checkpoint {
+  std::string run_id;  // that of the trajectory it continues; empty in older files
+  std::string scenario_yaml;
+  std::string integrator_kind;
+  int threads = 1;          // OpenMP threads of the run that wrote it
+  std::size_t samples = 0;  // observable samples written (the next sample's index)
+  std::size_t frames = 0;   // particle frames written
+  std::uint64_t steps = 0;  // accepted integrator steps
+  std::uint64_t rhs_evaluations = 0;
+  double wall_s = 0;  // wall time spent so far
+  State state;        // positions unwrapped
+  std::vector<Contact> contacts;
+  std::vector<double> history;
+  std::vector<double> integrator_state;
+  std::vector<SeriesPoint> series;  // every sample so far
+};
+
+// Writes `path` atomically: a temporary file beside it, synced, then renamed.
+void write_checkpoint(const std::string& path, const Checkpoint& c);
+Checkpoint read_checkpoint(const std::string& path);
+
+}  // namespace coagulum
