@@ -13,12 +13,14 @@
 #include "framework/api/error.hpp"
 #include "framework/api/integrator.hpp"
 #include "framework/api/registry.hpp"
+#include "framework/app/analyze.hpp"
 #include "framework/app/inspect.hpp"
 #include "framework/app/pec.hpp"
-#include "framework/app/runner.hpp"
+#include "framework/app/run.hpp"
 #include "framework/app/sweep.hpp"
 #include "framework/config/scenario.hpp"
 #include "framework/engine/scene.hpp"
+#include "framework/io/summary.hpp"
 
 using namespace coagulum;
 

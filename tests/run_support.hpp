@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "framework/app/runner.hpp"
+#include "framework/app/run.hpp"
 #include "framework/config/scenario.hpp"
 
 namespace coagulum::test {

@@ -18,9 +18,11 @@
 #include <string>
 
 #include "framework/api/error.hpp"
-#include "framework/app/runner.hpp"
+#include "framework/app/analyze.hpp"
+#include "framework/app/run.hpp"
 #include "framework/config/scenario.hpp"
 #include "framework/io/h5md.hpp"
+#include "framework/io/summary.hpp"
 #include "tests/run_support.hpp"
 #include "tests/support.hpp"
 

@@ -15,8 +15,10 @@
 #include <sstream>
 
 #include "framework/api/error.hpp"
-#include "framework/app/runner.hpp"
+#include "framework/app/console.hpp"
+#include "framework/app/run.hpp"
 #include "framework/config/scenario.hpp"
+#include "framework/io/summary.hpp"
 
 namespace coagulum {
 

@@ -1,0 +1,350 @@
+// The run loop (framework/app/run.hpp): the sample grid, and a run from a fresh
+// start or a checkpoint to run.t_end, with its trajectory, checkpoints and summary.
+#include "framework/app/run.hpp"
+
+#include <fmt/format.h>
+#include <pwd.h>
+#include <spdlog/spdlog.h>
+#include <unistd.h>
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdint>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <memory>
+#include <optional>
+#include <vector>
+#ifdef _OPENMP
+#include <omp.h>
+#endif
+
+#include "framework/analysis/analysis.hpp"
+#include "framework/api/domain.hpp"
+#include "framework/api/error.hpp"
+#include "framework/api/integrator.hpp"
+#include "framework/api/registry.hpp"
+#include "framework/app/analyze.hpp"
+#include "framework/app/console.hpp"
+#include "framework/app/resume.hpp"
+#include "framework/app/run_directory.hpp"
+#include "framework/app/state_check.hpp"
+#include "framework/engine/scene.hpp"
+#include "framework/io/h5md.hpp"
+
+namespace coagulum {
+
+namespace fs = std::filesystem;
+
+// ---------------------------------------------------------------- sample grid
+
+std::size_t sample_count(double t_end, double dt) {
+  const auto n = static_cast<std::size_t>(std::max(0.0, std::ceil(t_end / dt - 1e-9)));
+  return t_end > 0 ? std::max<std::size_t>(n, 1) : n;
+}
+
+namespace {
+
+std::size_t sample_count(const Scenario& sc) {
+  return coagulum::sample_count(sc.run["t_end"], sc.run["sample_dt"]);
+}
+// Samples lie on the grid k sample_dt, so that a run continued to a later
+// t_end samples at the very times one longer run would; the last one is at
+// t_end when t_end is off the grid.
+double sample_time(const Scenario& sc, std::size_t k) {
+  const double t_end = sc.run["t_end"], dt = sc.run["sample_dt"];
+  const double t = static_cast<double>(k) * dt;
+  if (k < sample_count(sc) || std::abs(t - t_end) <= 1e-9 * dt) return t;
+  return t_end;
+}
+
+// Round-off in sample times: a state this close to run.t_end has reached it.
+double time_tolerance(const Scenario& sc) {
+  return 1e-9 * std::min<double>(sc.run["sample_dt"], sc.run["t_end"]);
+}
+
+// ---------------------------------------------------------------- run
+
+int thread_count() {
+#ifdef _OPENMP
+  return omp_get_max_threads();
+#else
+  return 1;
+#endif
+}
+
+std::string emit(const YAML::Node& n) {
+  YAML::Emitter out;
+  out.SetDoublePrecision(17);
+  out << n;
+  return out.c_str();
+}
+
+RunResult run_in(const Scenario& sc, const RunOptions& opt) {
+  if (opt.resume && opt.overwrite)
+    throw Error("--resume and --overwrite exclude each other: continue the run, or replace it");
+  const fs::path dir = opt.out_dir.empty() ? fs::path("out") / sc.name : fs::path(opt.out_dir);
+  const fs::path traj_path = dir / "trajectory.h5", ckpt_path = dir / "checkpoint.h5",
+                 summary_path = dir / "summary.yaml";
+  if (opt.resume && !present(ckpt_path))
+    throw Error(
+        fmt::format("--resume: there is no checkpoint {} to continue from", ckpt_path.string()));
+  prepare_directory(dir);
+  const DirLock lock(dir);
+  std::optional<Checkpoint> restored;
+  std::string run_id;
+  if (opt.resume) {
+    restored = resume_checkpoint(sc, ckpt_path, traj_path);
+    run_id = restored->run_id;
+  } else {
+    refuse_to_replace(dir, opt.overwrite);
+    run_id = new_run_id();
+  }
+  LogScope log((dir / "run.log").string(), opt.resume);
+  SignalScope signals(opt.handle_signals);
+
+  auto scene = Scene::build(sc, !opt.resume);
+  auto integrator =
+      Registry::global().make<Integrator>(sc.integrator_kind, sc.integrator, sc.medium);
+  const std::string scenario_yaml = emit(sc.resolved);
+  const std::size_t n_samples = sample_count(sc);
+  const auto checkpoint_every = static_cast<std::size_t>(sc.run.get("checkpoint_every", 100));
+  const auto trajectory_every = static_cast<std::size_t>(sc.run.get("trajectory_every", 1));
+  const int threads = thread_count();
+
+  std::vector<SeriesPoint> series;
+  std::size_t next = 0;  // index of the next sample
+  std::uint64_t steps_base = 0, rhs_base = 0;
+  double wall_before = 0;
+  std::unique_ptr<TrajectoryWriter> writer;
+
+  if (opt.resume) {
+    Checkpoint& c = *restored;
+    if (c.threads != threads)
+      spdlog::warn(
+          "the checkpoint was written with {} threads, this run has {}: it continues exactly only "
+          "at the same thread count (otherwise to round-off)",
+          c.threads, threads);
+    if (c.samples > n_samples + 1)
+      throw Error(
+          fmt::format("--resume: the checkpoint holds {} samples, beyond run.t_end = {:g} s "
+                      "({} samples)",
+                      c.samples, static_cast<double>(sc.run["t_end"]), n_samples + 1));
+    if (const double t_end = sc.run["t_end"]; c.state.t > t_end + time_tolerance(sc))
+      throw Error(
+          fmt::format("--resume: the checkpoint is at t = {:.9g} s, beyond run.t_end = "
+                      "{:.9g} s",
+                      c.state.t, t_end));
+    if (const auto why = state_problem(*scene, c.state, sc.medium.R_p); !why.empty())
+      throw Error(fmt::format("--resume: the checkpoint {} holds a state no run can be in: {}",
+                              ckpt_path.string(), why));
+    scene->state = c.state;
+    scene->restore_contacts(std::move(c.contacts), std::move(c.history));
+    integrator->restore_state(c.integrator_state, c.steps);
+    steps_base = c.steps - integrator->steps();
+    rhs_base = c.rhs_evaluations - scene->rhs_evaluations();
+    wall_before = c.wall_s;
+    series = std::move(c.series);
+    next = c.samples;
+    writer = TrajectoryWriter::reopen(traj_path.string(), c.samples, c.frames, scenario_yaml);
+    spdlog::info("{}: resuming at t = {:.6g} s (sample {} of {}) from {}", sc.name, c.state.t,
+                 c.samples, n_samples + 1, ckpt_path.string());
+  } else {
+    // What an earlier run left here goes before the new trajectory is made:
+    // never a new trajectory beside an old checkpoint.
+    for (const auto& f : {ckpt_path, summary_path}) {
+      std::error_code ec;
+      fs::remove(f, ec);
+      if (ec)
+        throw Error(
+            fmt::format("{}: cannot remove it to start afresh: {}", f.string(), ec.message()));
+    }
+    TrajectoryHeader h;
+    h.particles = scene->state.size();
+    h.periodic_x = scene->domain().periodic_x();
+    h.Lx = scene->domain().Lx();
+    h.Ly = h.periodic_x && h.Lx > 0 ? scene->domain().area() / h.Lx : 0;
+    h.scenario_yaml = scenario_yaml;
+    h.run_id = run_id;
+    if (const char* u = std::getenv("USER"); u && *u)
+      h.author = u;
+    else if (const passwd* pw = ::getpwuid(::getuid()); pw && pw->pw_name)
+      h.author = pw->pw_name;
+    writer = std::make_unique<TrajectoryWriter>(traj_path.string(), h);
+  }
+  const std::size_t n = scene->state.size();
+  const AnalysisSetup analysis = analysis_setup(sc, *scene, n, std::nullopt);
+  spdlog::info("{}: {} particles, integrator {}, to t = {:g} s in {} samples; output in {}",
+               sc.name, n, sc.integrator_kind, static_cast<double>(sc.run["t_end"]), n_samples,
+               dir.string());
+  log.file().info("run id {}", run_id.empty() ? "none (files of an earlier version)" : run_id);
+
+  auto steps = [&] { return steps_base + integrator->steps(); };
+  auto rhs = [&] { return rhs_base + scene->rhs_evaluations(); };
+  const auto start = std::chrono::steady_clock::now();
+  auto wall = [&] {
+    return wall_before +
+           std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  };
+  auto checkpoint = [&](std::size_t samples) {
+    Checkpoint c;
+    c.run_id = run_id;
+    c.scenario_yaml = scenario_yaml;
+    c.integrator_kind = sc.integrator_kind;
+    c.threads = threads;
+    c.samples = samples;
+    c.frames = writer->frames();
+    c.steps = steps();
+    c.rhs_evaluations = rhs();
+    c.wall_s = wall();
+    c.state = scene->state;
+    c.contacts = scene->contacts();
+    c.history = scene->history;
+    c.integrator_state = integrator->save_state();
+    c.series = series;
+    write_checkpoint(ckpt_path.string(), c);
+  };
+  auto kept = [&] {
+    return fmt::format("{} keeps samples 0..{} and stays readable", traj_path.string(),
+                       static_cast<long long>(writer->samples()) - 1);
+  };
+
+  Progress progress(opt.progress, log, scene->state.t, sc.run["t_end"], steps());
+  std::vector<int> labels;
+  bool stopped = false;
+  double output_s = 0;  // this session's wall time in analysis and output
+  for (std::size_t k = next; k <= n_samples; ++k) {
+    const double t = sample_time(sc, k);
+    if (k > 0) {
+      try {
+        integrator->advance_to(*scene, t);
+      } catch (const std::exception& e) {
+        progress.interrupt();
+        writer->close();
+        throw Error(fmt::format("the integration stopped before t = {:.6g} s: {}; {}", t, e.what(),
+                                kept()));
+      }
+    }
+    if (const auto why = escape_problem(sc, *scene, scene->state); !why.empty()) {
+      progress.interrupt();
+      writer->close();
+      throw Error(fmt::format("the run stops before sample {}: {}; {}", k, why, kept()));
+    }
+    const auto output_start = std::chrono::steady_clock::now();
+    const ClusterStats stats =
+        find_aggregates(scene->state.x, scene->state.y, analysis.bonds, &labels);
+    series.push_back({t, stats});
+    const auto step = static_cast<std::int64_t>(steps());
+    try {
+      if (k % trajectory_every == 0 || k == n_samples)
+        writer->append_frame(step, t, scene->state, labels);
+      writer->append_observables(step, t, stats);
+      writer->commit();
+    } catch (const Error& e) {
+      progress.interrupt();
+      std::error_code ec;
+      const std::string msg = fmt::format(
+          "writing sample {} (t = {:.6g} s) failed, the run stops: {}; {}{}", k, t, e.what(),
+          kept(),
+          fs::exists(ckpt_path, ec) ? "; --resume continues from the last checkpoint once the "
+                                      "problem is fixed"
+                                    : "");
+      writer->close();
+      throw Error(msg);
+    }
+    const bool last = k == n_samples;
+    const bool stop = signals.received() != 0;
+    if (last || stop || (k + 1) % checkpoint_every == 0) {
+      try {
+        checkpoint(k + 1);
+      } catch (const Error& e) {
+        progress.interrupt();
+        writer->close();
+        throw Error(fmt::format("the run stops: {}; {}; the previous checkpoint, if any, is intact",
+                                e.what(), kept()));
+      }
+    }
+    output_s +=
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - output_start).count();
+    if (opt.after_sample) opt.after_sample(k);
+    progress.update(t, steps(), last);
+    if (stop && !last) {
+      progress.interrupt();
+      spdlog::warn(
+          "stopped by signal {} at t = {:.6g} s (sample {}); checkpoint written: continue "
+          "with --resume",
+          signals.received(), t, k);
+      stopped = true;
+      break;
+    }
+  }
+  writer->close();
+
+  const State& s = scene->state;
+  const double t_end = sc.run["t_end"];
+  if (!stopped && !(std::abs(s.t - t_end) <= time_tolerance(sc)))
+    throw Error(fmt::format("the run ended at t = {:.9g} s, not at run.t_end = {:.9g} s; {}", s.t,
+                            t_end, kept()));
+  const double wall_s = wall();
+  SummaryBuilder b;
+  b.add("scenario", std::string(sc.name), "-");
+  b.add("complete", !stopped, "-", stopped ? "stopped by a signal; continue with --resume" : "");
+  b.count("N", n, "particles");
+  b.add("t_end", static_cast<double>(sc.run["t_end"]), "s");
+  b.add("t_reached", s.t, "s", "simulated time reached");
+  b.count("samples", series.size());
+  b.count("steps", steps(), "accepted integrator steps");
+  b.count("rhs_evaluations", rhs());
+  b.add("wall_time", wall_s, "s");
+  b.add("output_time", output_s, "s",
+        "of it, in the per-sample analysis, trajectory and checkpoints (this session)");
+  b.add("sim_rate", wall_s > 0 ? s.t / wall_s : NAN, "s s^-1", "simulated per wall second");
+  b.add("steps_per_s", wall_s > 0 ? static_cast<double>(steps()) / wall_s : NAN, "s^-1");
+  b.count("threads", static_cast<std::uint64_t>(threads));
+  b.count("contacts", scene->contacts().size(), "final");
+  if (n == 2) {
+    double dx, dy;
+    scene->separation(s, 0, 1, dx, dy);
+    b.add("final_gap", std::hypot(dx, dy) - 2 * sc.medium.R_p, "m", "surface gap of the pair");
+    b.add("bonded", !series.empty() && series.back().s.n_p == 2, "-",
+          "the pair ends bonded (captured)");
+    b.add("E_kin", scene->kinetic_energy(s) / sc.medium.kT(), "kT");
+    b.add("E_pot", scene->potential_energy(s) / sc.medium.kT(), "kT");
+  }
+  add_kinetics(b, analysis, series);
+  RunResult r;
+  r.out_dir = dir.string();
+  r.summary = b.take();
+  r.complete = !stopped;
+  {
+    const std::string tmp = summary_path.string() + ".tmp";
+    std::ofstream out(tmp);
+    // The scenario's name is in the `scenario` entry, emitted as YAML.
+    out << "# coagulum " << COAGULUM_VERSION << ": results of a run\n" << summary_yaml(r.summary);
+    out.close();
+    std::error_code ec;
+    if (!out || (fs::rename(tmp, summary_path, ec), ec))
+      throw Error(fmt::format("{}: cannot write the summary{}", summary_path.string(),
+                              ec ? ": " + ec.message() : ""));
+  }
+  log.file().info("finished: {} samples, t = {:.6g} s, {} steps, {:.3f} s wall", series.size(), s.t,
+                  steps(), wall_s);
+  log.file().info("summary:\n{}", summary_text(r.summary));
+  return r;
+}
+
+}  // namespace
+
+RunResult run_scenario(const Scenario& sc, const RunOptions& opt) {
+  try {
+    return run_in(sc, opt);
+  } catch (const fs::filesystem_error& e) {
+    // The output directory's paths: the path and the reason, not a crash.
+    throw Error(fmt::format("{}: {}", e.path1().string(), e.code().message()));
+  }
+}
+
+}  // namespace coagulum

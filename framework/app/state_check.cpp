@@ -1,0 +1,79 @@
+// The checks of a particle state (framework/app/state_check.hpp): a state no
+// run can be in, a particle that left the domain.
+#include "framework/app/state_check.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <utility>
+#include <vector>
+
+#include "framework/api/domain.hpp"
+#include "framework/api/state.hpp"
+#include "framework/config/scenario.hpp"
+#include "framework/engine/scene.hpp"
+
+namespace coagulum {
+
+std::string state_problem(const Scene& scene, const State& s, double R_p) {
+  const Domain& d = scene.domain();
+  const std::size_t n = s.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!std::isfinite(s.x[i]) || !std::isfinite(s.y[i]) || !std::isfinite(s.vx[i]) ||
+        !std::isfinite(s.vy[i]) || !std::isfinite(s.omega[i]))
+      return fmt::format(
+          "particle {} has a value that is not finite (x = {}, y = {}, vx = {}, "
+          "vy = {}, omega = {})",
+          i, s.x[i], s.y[i], s.vx[i], s.vy[i], s.omega[i]);
+    if (!d.contains(s.x[i], s.y[i]))
+      return fmt::format("particle {} at (x, y) = ({:.6g}, {:.6g}) m is outside the domain", i,
+                         s.x[i], s.y[i]);
+  }
+  // Sorted by x (wrapped, with the images of the first R_p beyond the period),
+  // each centre needs comparing only with those less than R_p further on.
+  const double L = d.periodic_x() ? d.Lx() : 0;
+  std::vector<std::pair<double, std::size_t>> by_x;
+  by_x.reserve(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const double x = L > 0 ? s.x[i] - L * std::floor(s.x[i] / L) : s.x[i];
+    by_x.emplace_back(x, i);
+    if (L > 0 && x < R_p) by_x.emplace_back(x + L, i);
+  }
+  std::sort(by_x.begin(), by_x.end());
+  for (std::size_t a = 0; a < by_x.size(); ++a)
+    for (std::size_t b = a + 1; b < by_x.size() && by_x[b].first - by_x[a].first < R_p; ++b) {
+      const std::size_t i = by_x[a].second, j = by_x[b].second;
+      if (i == j) continue;
+      double dx, dy;
+      scene.separation(s, i, j, dx, dy);
+      if (const double r = std::hypot(dx, dy); r < R_p)
+        return fmt::format(
+            "particles {} and {} are {:.6g} m apart, centre to centre, less than R_p = {:.6g} m",
+            std::min(i, j), std::max(i, j), r, R_p);
+    }
+  return {};
+}
+
+std::string escape_problem(const Scenario& sc, const Scene& scene, const State& s) {
+  const Domain& d = scene.domain();
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    const double x = s.x[i], y = s.y[i];
+    if (std::isfinite(x) && std::isfinite(y) && d.contains(x, y)) continue;
+    std::string where = "outside the domain";
+    for (const Wall& w : d.walls())
+      if (!(w.side * (y - w.y) >= 0)) where = fmt::format("beyond the wall at y = {:.6g} m", w.y);
+    if (!std::isfinite(x) || !std::isfinite(y)) where = "not finite";
+    return fmt::format(
+        "particle {} left the domain by t = {:.6g} s: its centre (x, y) = ({:.6g}, {:.6g}) m is "
+        "{} ({})",
+        i, s.t, x, y, where,
+        sc.has_interaction("hydration_wall") || d.walls().empty()
+            ? "a smaller time step (integrator) may keep it in"
+            : "nothing keeps particles off the walls without the `hydration_wall` interaction: "
+              "add it to interactions, or take a smaller time step (integrator)");
+  }
+  return {};
+}
+
+}  // namespace coagulum
