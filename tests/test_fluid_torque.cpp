@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "framework/integrate/flat_state.hpp"
 #include "tests/reference/contact_closed_forms.hpp"
 
 using namespace coagulum;
@@ -106,9 +107,9 @@ TEST_CASE(
   const double G = 6.4e4;
   auto scene = cell("  fluid_torque: {}\n", G);
   scene->state = one(2e-6, 1e-6, 0, 0, 3e6);
-  std::vector<double> y(scene->flat_size()), ydot(scene->flat_size());
-  scene->pack(y.data());
-  scene->rhs(0, y.data(), ydot.data());
+  std::vector<double> y(ode::flat_size(*scene)), ydot(ode::flat_size(*scene));
+  ode::pack(*scene, y.data());
+  ode::rhs(*scene, 0, y.data(), ydot.data());
   CHECK((-0.5 * G - 3e6) / ydot[4] == doctest::Approx(tau_rot).epsilon(1e-13));
   // The rotational relaxation is the faster one (MODEL.md §3.1): tau / tau_rot = 10/3.
   const double tau = 2 * mat.R * mat.R * mat.rho / (9 * mat.eta);

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "framework/api/error.hpp"
+#include "framework/integrate/flat_state.hpp"
 #include "tests/reference/contact_closed_forms.hpp"
 
 using namespace coagulum;
@@ -132,7 +133,7 @@ TEST_CASE("normal_dissipation: giving both alpha_f and restitution is an error")
 namespace {
 
 // A bonded head-on pair released from rest at overlap delta0, integrated with
-// classical RK4 on Scene::rhs. Returns {E(0) - E(T), dissipated work}, where the
+// classical RK4 on ode::rhs. Returns {E(0) - E(T), dissipated work}, where the
 // mechanical energy E = kinetic + the JKR potential and the work is the integral
 // of eta(h) v_n^2, both evaluated from the reference closed forms.
 struct Balance {
@@ -144,12 +145,12 @@ Balance oscillate(Scene& scene, double alpha, double delta0, double dt, int step
   const ref::Material mat;
   const double m = mat.mass(), R = mat.R;
   scene.state.resize(2);
-  const std::size_t n = scene.flat_size();
+  const std::size_t n = ode::flat_size(scene);
   REQUIRE(n == 10);  // two particles, no history
   // y = [x0 x1 y0 y1 vx0 vx1 vy0 vy1 w0 w1] + the work W as an 11th entry.
   auto deriv = [&](const std::vector<double>& y, std::vector<double>& d) {
     d.assign(11, 0.0);
-    scene.rhs(0, y.data(), d.data());
+    ode::rhs(scene, 0, y.data(), d.data());
     const double h = (y[1] - y[0]) - 2 * R;
     const double vn = y[4] - y[5];
     d[10] = mat.eta_N(alpha, mat.x_of_delta(-h)) * vn * vn;

@@ -9,6 +9,7 @@
 #include <tuple>
 #include <vector>
 
+#include "framework/integrate/flat_state.hpp"
 #include "tests/reference/contact_closed_forms.hpp"
 
 using namespace coagulum;
@@ -111,9 +112,9 @@ TEST_CASE("stokes_drag: tau = m / (6 pi eta_F R_p) = 5.8e-10 s at the defaults (
   // The code's relaxation time, from its equations of motion: dv/dt = -(v - u)/tau.
   auto scene = cell("  stokes_drag: {}\n", 6.4e4);
   scene->state = one(2e-6, 1e-6, 0.3, -0.2, 0);
-  std::vector<double> y(scene->flat_size()), ydot(scene->flat_size());
-  scene->pack(y.data());
-  scene->rhs(0, y.data(), ydot.data());
+  std::vector<double> y(ode::flat_size(*scene)), ydot(ode::flat_size(*scene));
+  ode::pack(*scene, y.data());
+  ode::rhs(*scene, 0, y.data(), ydot.data());
   const double u = 6.4e4 * (1e-6 - mat.R);
   // rhs divides the drag by the mass: two more roundings.
   CHECK(-(0.3 - u) / ydot[2] == doctest::Approx(tau).epsilon(1e-13));
@@ -126,9 +127,9 @@ TEST_CASE("stokes_drag: tau scales as 2 R_p^2 rho_p / (9 eta_F) for other materi
     const std::string fl = fmt::format("{{ eta_F: {:.17g} }}", eta);
     auto scene = cell("  stokes_drag: {}\n", 0.0, mat, fl);
     scene->state = one(2e-6, 1e-6, 0.0, 0.5, 0);
-    std::vector<double> y(scene->flat_size()), ydot(scene->flat_size());
-    scene->pack(y.data());
-    scene->rhs(0, y.data(), ydot.data());
+    std::vector<double> y(ode::flat_size(*scene)), ydot(ode::flat_size(*scene));
+    ode::pack(*scene, y.data());
+    ode::rhs(*scene, 0, y.data(), ydot.data());
     CAPTURE(R);
     CHECK(-0.5 / ydot[3] == doctest::Approx(2 * R * R * rho / (9 * eta)).epsilon(1e-13));
   }

@@ -9,7 +9,7 @@ class Scene;
 
 // An integrator advances a scene to a requested time, exactly: the state it
 // leaves has state.t == t_target. It sees the scene as a right-hand side
-// (Scene::compute or Scene::rhs) and calls Scene::end_step after every accepted
+// (Scene::compute or ode::rhs) and calls Scene::end_step after every accepted
 // step, re-initialising itself when that reports a discontinuous change.
 class Integrator {
  public:

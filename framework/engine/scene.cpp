@@ -540,53 +540,6 @@ void Scene::restore_contacts(std::vector<Contact> contacts, std::vector<double> 
   update_row_cost();
 }
 
-void Scene::pack(double* y) const {
-  const std::size_t n = state.size();
-  for (std::size_t i = 0; i < n; ++i) {
-    y[i] = state.x[i];
-    y[n + i] = state.y[i];
-    y[2 * n + i] = state.vx[i];
-    y[3 * n + i] = state.vy[i];
-    y[4 * n + i] = state.omega[i];
-  }
-  std::copy(history.begin(), history.end(), y + 5 * n);
-}
-
-void Scene::unpack(const double* y) {
-  const std::size_t n = state.size();
-  for (std::size_t i = 0; i < n; ++i) {
-    state.x[i] = y[i];
-    state.y[i] = y[n + i];
-    state.vx[i] = y[2 * n + i];
-    state.vy[i] = y[3 * n + i];
-    state.omega[i] = y[4 * n + i];
-  }
-  std::copy(y + 5 * n, y + 5 * n + history.size(), history.begin());
-}
-
-void Scene::rhs(double t, const double* y, double* ydot) const {
-  const std::size_t n = state.size();
-  State s;
-  s.resize(n);
-  s.t = t;
-  for (std::size_t i = 0; i < n; ++i) {
-    s.x[i] = y[i];
-    s.y[i] = y[n + i];
-    s.vx[i] = y[2 * n + i];
-    s.vy[i] = y[3 * n + i];
-    s.omega[i] = y[4 * n + i];
-  }
-  Forces f;
-  compute(s, y + 5 * n, f, ydot + 5 * n);
-  for (std::size_t i = 0; i < n; ++i) {
-    ydot[i] = s.vx[i];
-    ydot[n + i] = s.vy[i];
-    ydot[2 * n + i] = f.fx[i] / mass_;
-    ydot[3 * n + i] = f.fy[i] / mass_;
-    ydot[4 * n + i] = f.torque[i] / inertia_;
-  }
-}
-
 double Scene::potential_energy(const State& s) const {
   double U = 0;
   for (const auto& term : wall_terms_)

@@ -90,13 +90,6 @@ class Scene {
   // `state` has been restored). Throws Error when they do not fit the scene.
   void restore_contacts(std::vector<Contact> contacts, std::vector<double> history);
 
-  // Flat state vector for generic ODE integrators:
-  // [x(N) y(N) vx(N) vy(N) omega(N) history(H)].
-  std::size_t flat_size() const { return 5 * state.size() + history.size(); }
-  void pack(double* y) const;
-  void unpack(const double* y);
-  void rhs(double t, const double* y, double* ydot) const;
-
   std::uint64_t rhs_evaluations() const { return rhs_evaluations_; }
   const NeighborList& neighbors() const { return neighbors_; }
 

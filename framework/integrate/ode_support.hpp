@@ -1,8 +1,8 @@
 #pragma once
-// What the integrator plug-ins share: the component scales that make absolute
-// tolerances meaningful, an estimate of a scene's fastest linear rate (for the
-// stability limit of fixed-step schemes), finiteness checks, and the common
-// driver of the SUNDIALS-based adaptive integrators (rk/dopri5, adams).
+// What the integrator plug-ins share: an estimate of a scene's fastest linear
+// rate (for the stability limit of fixed-step schemes), and the common driver
+// of the SUNDIALS-based adaptive integrators (rk/dopri5, adams). The flat state,
+// its component scales and the finiteness check are in flat_state.hpp.
 #include <fmt/format.h>
 #include <nvector/nvector_serial.h>
 #include <sundials/sundials_context.h>
@@ -21,34 +21,9 @@
 #include "framework/api/params.hpp"
 #include "framework/engine/profile.hpp"
 #include "framework/engine/scene.hpp"
+#include "framework/integrate/flat_state.hpp"
 
 namespace coagulum::ode {
-
-// Scales of the flat state [x y vx vy omega history] (Scene::flat_size):
-//   positions  R_p                 (the particle size)
-//   velocities v_T = sqrt(k_B T/m) (thermal speed: an error of eps v_T in an
-//                                   approach speed v is an energy error of
-//                                   eps (m v v_T) = eps sqrt(2 Pe) k_B T)
-//   spins      v_T / R_p
-//   history    delta_c             (springs are lengths on the contact scale;
-//                                   R_p when the scene has no contact model)
-// An integrator's dimensionless `atol` multiplies these. The drag relaxation
-// speed R_p/tau (86 m/s at the defaults) is not used: it exceeds every speed
-// the particles reach by two orders and would leave slow approaches, where the
-// outcome of a collision is decided, without absolute error control.
-inline std::vector<double> component_scales(const Scene& scene) {
-  const Medium& m = scene.medium();
-  const std::size_t n = scene.state.size();
-  const double v = std::sqrt(m.kT() / m.mass());
-  const ContactModel* cm = scene.profile().contact();
-  const double lh = cm ? cm->constants().delta_c : m.R_p;
-  std::vector<double> s(scene.flat_size());
-  std::fill(s.begin(), s.begin() + 2 * n, m.R_p);
-  std::fill(s.begin() + 2 * n, s.begin() + 4 * n, v);
-  std::fill(s.begin() + 4 * n, s.begin() + 5 * n, v / m.R_p);
-  std::fill(s.begin() + 5 * n, s.end(), lh);
-  return s;
-}
 
 // The fastest linear rates of a scene's dynamics, s^-1, split by kind:
 //   oscillation: the pair rate sqrt(2 k / m), k = max |dF/dh| of the joined
@@ -228,16 +203,6 @@ class StepGuard {
   const Scene* scene_ = nullptr;
 };
 
-// Throws when any entry of the scene's state is not finite.
-inline void require_finite(const Scene& scene, const std::string& who, const std::string& hint) {
-  const State& s = scene.state;
-  const bool ok = std::isfinite(s.x.sum() + s.y.sum() + s.vx.sum() + s.vy.sum() + s.omega.sum()) &&
-                  std::all_of(scene.history.begin(), scene.history.end(),
-                              [](double v) { return std::isfinite(v); });
-  if (!ok)
-    throw Error(fmt::format("{}: the state became non-finite at t = {:.6e} s; {}", who, s.t, hint));
-}
-
 // The driver shared by the SUNDIALS integrators. The solver takes one internal
 // step at a time (ONE_STEP mode) toward a stop time equal to the requested
 // time, so the last step lands on it exactly; after every accepted step the
@@ -277,7 +242,7 @@ class AdaptiveIntegrator : public Integrator {
       if (rhs_error_) std::rethrow_exception(std::exchange(rhs_error_, nullptr));
       if (flag < 0) throw failure(flag, t);
       const bool reached = flag == 1;  // CV_TSTOP_RETURN == ARK_TSTOP_RETURN == 1
-      scene.unpack(N_VGetArrayPointer(y_));
+      unpack(scene, N_VGetArrayPointer(y_));
       scene.state.t = reached ? t_target : t;
       require_finite(scene, name_, "reduce rtol/atol or dt_max");
       ++steps_;
@@ -330,7 +295,7 @@ class AdaptiveIntegrator : public Integrator {
       const auto n = static_cast<std::size_t>(N_VGetLength(y));
       for (std::size_t i = 0; i < n; ++i)
         if (!std::isfinite(yy[i])) return 1;  // recoverable: the solver retries a smaller step
-      self->scene_->rhs(t, yy, yd);
+      ode::rhs(*self->scene_, t, yy, yd);
       for (std::size_t i = 0; i < n; ++i)
         if (!std::isfinite(yd[i])) return 1;
       return 0;
@@ -376,14 +341,14 @@ class AdaptiveIntegrator : public Integrator {
   }
   bool needs_restart(const Scene& scene) const {
     if (scene_ != &scene || !y_ || scene.state.t != t_last_) return true;
-    if (static_cast<std::size_t>(N_VGetLength(y_)) != scene.flat_size()) return true;
-    std::vector<double> now(scene.flat_size());
-    scene.pack(now.data());
+    if (static_cast<std::size_t>(N_VGetLength(y_)) != flat_size(scene)) return true;
+    std::vector<double> now(flat_size(scene));
+    pack(scene, now.data());
     return now != y_last_;
   }
   void remember(const Scene& scene) {
-    y_last_.resize(scene.flat_size());
-    scene.pack(y_last_.data());
+    y_last_.resize(flat_size(scene));
+    pack(scene, y_last_.data());
     t_last_ = scene.state.t;
   }
   void destroy_vectors() {
@@ -392,7 +357,7 @@ class AdaptiveIntegrator : public Integrator {
     y_ = abstol_ = nullptr;
   }
   void restart(Scene& scene) {
-    const std::size_t n = scene.flat_size();
+    const std::size_t n = flat_size(scene);
     const bool resized = !y_ || static_cast<std::size_t>(N_VGetLength(y_)) != n;
     if (resized) {
       destroy_vectors();
@@ -403,7 +368,7 @@ class AdaptiveIntegrator : public Integrator {
     const std::vector<double> s = component_scales(scene);
     double* a = N_VGetArrayPointer(abstol_);
     for (std::size_t i = 0; i < n; ++i) a[i] = atol_ * s[i];
-    scene.pack(N_VGetArrayPointer(y_));
+    pack(scene, N_VGetArrayPointer(y_));
     scene_ = &scene;
     if (resized || !started_)
       create(scene.state.t);

@@ -15,6 +15,7 @@
 #include "framework/api/integrator.hpp"
 #include "framework/api/registry.hpp"
 #include "framework/engine/scene.hpp"
+#include "framework/integrate/flat_state.hpp"
 
 namespace {
 using namespace coagulum;
@@ -93,21 +94,21 @@ class Rk4Unguarded final : public Integrator {
     for (long long k = 1; k <= n; ++k) {
       const double t_new = k == n ? t_target : t0 + static_cast<double>(k) * dt_;
       const double t = s.t, dt = t_new - t;
-      const std::size_t m = scene.flat_size();
+      const std::size_t m = ode::flat_size(scene);
       y_.resize(m);
       tmp_.resize(m);
       for (auto& v : k_) v.resize(m);
-      scene.pack(y_.data());
-      scene.rhs(t, y_.data(), k_[0].data());
+      ode::pack(scene, y_.data());
+      ode::rhs(scene, t, y_.data(), k_[0].data());
       stage(0.5 * dt, 0);
-      scene.rhs(t + 0.5 * dt, tmp_.data(), k_[1].data());
+      ode::rhs(scene, t + 0.5 * dt, tmp_.data(), k_[1].data());
       stage(0.5 * dt, 1);
-      scene.rhs(t + 0.5 * dt, tmp_.data(), k_[2].data());
+      ode::rhs(scene, t + 0.5 * dt, tmp_.data(), k_[2].data());
       stage(dt, 2);
-      scene.rhs(t_new, tmp_.data(), k_[3].data());
+      ode::rhs(scene, t_new, tmp_.data(), k_[3].data());
       for (std::size_t i = 0; i < m; ++i)
         y_[i] += dt / 6 * (k_[0][i] + 2 * k_[1][i] + 2 * k_[2][i] + k_[3][i]);
-      scene.unpack(y_.data());
+      ode::unpack(scene, y_.data());
       s.t = t_new;
       check_blowup(scene, "rk4_unguarded");
       scene.end_step();
