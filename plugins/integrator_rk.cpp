@@ -12,6 +12,7 @@
 
 #include "framework/api/registry.hpp"
 #include "framework/integrate/ode_support.hpp"
+#include "framework/integrate/step_guard.hpp"
 
 namespace coagulum {
 namespace {

@@ -20,7 +20,7 @@
 #include "framework/api/integrator.hpp"
 #include "framework/api/registry.hpp"
 #include "framework/engine/scene.hpp"
-#include "framework/integrate/ode_support.hpp"
+#include "framework/integrate/step_guard.hpp"
 
 namespace coagulum {
 namespace {
