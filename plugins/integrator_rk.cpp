@@ -2,17 +2,23 @@
 //   method: rk4     the classical fourth-order scheme at a fixed step dt, on the
 //                   same exact time grid as verlet;
 //   method: dopri5  (default) Dormand-Prince 5(4), adaptive, SUNDIALS ARKODE
-//                   ERKStep with ARKODE_DORMAND_PRINCE_7_4_5, rtol/atol/dt_max.
+//                   ERKStep with ARKODE_DORMAND_PRINCE_7_4_5, rtol/atol/dt_max
+//                   (the SUNDIALS driver, sundials_driver.hpp).
 // Spring histories are part of the flat state in both, so every stage sees the
 // history that belongs to it.
-#include <arkode/arkode_erkstep.h>
 #include <fmt/format.h>
 
-#include <cstdlib>
+#include <algorithm>
+#include <cmath>
+#include <vector>
 
+#include "framework/api/error.hpp"
+#include "framework/api/integrator.hpp"
 #include "framework/api/registry.hpp"
-#include "framework/integrate/ode_support.hpp"
+#include "framework/engine/scene.hpp"
+#include "framework/integrate/flat_state.hpp"
 #include "framework/integrate/step_guard.hpp"
+#include "framework/integrate/sundials_driver.hpp"
 
 namespace coagulum {
 namespace {
@@ -78,63 +84,6 @@ class Rk4 final : public Integrator {
   std::uint64_t steps_ = 0;
 };
 
-class Dopri5 final : public ode::AdaptiveIntegrator {
- public:
-  explicit Dopri5(const Params& p) : AdaptiveIntegrator("rk (dopri5)", p) {}
-  ~Dopri5() override { ERKStepFree(&mem_); }
-
- protected:
-  // A restart keeps the last step size as the first guess (error control
-  // shrinks it if the new state needs less).
-  void create(double t0) override {
-    if (mem_) h_init_ = last_step();
-    ERKStepFree(&mem_);
-    mem_ = ERKStepCreate(&AdaptiveIntegrator::rhs, t0, y_, ctx_);
-    if (!mem_) throw Error(name_ + ": ERKStepCreate failed");
-    check(ERKStepSetErrHandlerFn(mem_, &AdaptiveIntegrator::on_error, this), "SetErrHandlerFn");
-    check(ERKStepSetTableNum(mem_, ARKODE_DORMAND_PRINCE_7_4_5), "SetTableNum");
-    configure();
-  }
-  void reinit(double t0) override {
-    h_init_ = last_step();
-    check(ERKStepReInit(mem_, &AdaptiveIntegrator::rhs, t0, y_), "ReInit");
-    configure();
-  }
-  void set_stop_time(double t) override { check(ERKStepSetStopTime(mem_, t), "SetStopTime"); }
-  int step(double tout, double& t) override {
-    sunrealtype tr = t;
-    const int flag = ERKStepEvolve(mem_, tout, y_, &tr, ARK_ONE_STEP);
-    t = tr;
-    return flag;
-  }
-  double last_step() const override {
-    sunrealtype h = 0;
-    ERKStepGetLastStep(mem_, &h);
-    return h;
-  }
-  std::string flag_name(int flag) const override {
-    char* s = ERKStepGetReturnFlagName(flag);
-    std::string r = s ? s : std::to_string(flag);
-    std::free(s);
-    return r;
-  }
-
- private:
-  void configure() {
-    check(ERKStepSetUserData(mem_, this), "SetUserData");
-    check(ERKStepSVtolerances(mem_, rtol_, abstol_), "SVtolerances");
-    check(ERKStepSetMaxStep(mem_, dt_max_), "SetMaxStep");
-    check(ERKStepSetMinStep(mem_, dt_min_), "SetMinStep");
-    check(ERKStepSetMaxHnilWarns(mem_, -1), "SetMaxHnilWarns");
-    if (h_init_ > 0) check(ERKStepSetInitStep(mem_, h_init_), "SetInitStep");
-  }
-  void check(int flag, const char* what) const {
-    if (flag != 0) throw Error(fmt::format("{}: ERKStep{} failed ({})", name_, what, flag));
-  }
-  void* mem_ = nullptr;
-  double h_init_ = 0;
-};
-
 Schema rk_schema() {
   Schema s;
   s.params = ode::adaptive_params(1e-9, 1e-9);
@@ -155,7 +104,9 @@ const Registrar<Integrator> registrar{
     [](const Params& p, const Medium&) -> std::unique_ptr<Integrator> {
       const std::string method = p.has_str("method") ? p.str("method") : "dopri5";
       if (method == "rk4") return std::make_unique<Rk4>(p);
-      if (method == "dopri5") return std::make_unique<Dopri5>(p);
+      if (method == "dopri5")
+        return std::make_unique<ode::AdaptiveIntegrator>(
+            "rk (dopri5)", p, ode::AdaptiveMethod::arkode_erk("ARKODE_DORMAND_PRINCE_7_4_5"));
       throw Error("rk: method '" + method + "' is not one of: rk4, dopri5");
     }};
 

@@ -1,38 +1,29 @@
-#pragma once
-// The common driver of the SUNDIALS-based adaptive integrators (rk/dopri5,
-// adams). The flat state is in flat_state.hpp, the stiffness estimate in
-// stiffness.hpp, the step guard of fixed-step schemes in step_guard.hpp.
+#include "framework/integrate/sundials_driver.hpp"
+
+#include <arkode/arkode_butcher_erk.h>
+#include <arkode/arkode_erkstep.h>
+#include <cvode/cvode.h>
 #include <fmt/format.h>
 #include <nvector/nvector_serial.h>
 #include <sundials/sundials_context.h>
+#include <sunnonlinsol/sunnonlinsol_fixedpoint.h>
 
-#include <algorithm>
 #include <cmath>
-#include <cstdint>
+#include <cstdlib>
 #include <exception>
-#include <limits>
-#include <string>
 #include <utility>
-#include <vector>
 
 #include "framework/api/error.hpp"
-#include "framework/api/integrator.hpp"
-#include "framework/api/params.hpp"
-#include "framework/engine/profile.hpp"
 #include "framework/engine/scene.hpp"
 #include "framework/integrate/flat_state.hpp"
 
 namespace coagulum::ode {
 
-// The driver shared by the SUNDIALS integrators. The solver takes one internal
-// step at a time (ONE_STEP mode) toward a stop time equal to the requested
-// time, so the last step lands on it exactly; after every accepted step the
-// scene's state is updated and Scene::end_step runs, and when that reports a
-// discontinuous change the solver restarts from the new state (re-created when
-// the size of the state changed).
-class AdaptiveIntegrator : public Integrator {
+// The driver loop, shared by the solvers; a solver supplies the
+// solver-specific part (the virtual functions below).
+class SundialsDriver {
  public:
-  AdaptiveIntegrator(std::string name, const Params& p)
+  SundialsDriver(std::string name, const Params& p)
       : name_(std::move(name)),
         rtol_(p["rtol"]),
         atol_(p["atol"]),
@@ -43,14 +34,14 @@ class AdaptiveIntegrator : public Integrator {
                               dt_max_));
     if (SUNContext_Create(nullptr, &ctx_) != 0) throw Error(name_ + ": cannot create a context");
   }
-  ~AdaptiveIntegrator() override {
+  virtual ~SundialsDriver() {
     destroy_vectors();
     SUNContext_Free(&ctx_);
   }
-  AdaptiveIntegrator(const AdaptiveIntegrator&) = delete;
-  AdaptiveIntegrator& operator=(const AdaptiveIntegrator&) = delete;
+  SundialsDriver(const SundialsDriver&) = delete;
+  SundialsDriver& operator=(const SundialsDriver&) = delete;
 
-  void advance_to(Scene& scene, double t_target) override {
+  void advance_to(Scene& scene, double t_target) {
     if (!(t_target > scene.state.t)) return;
     if (!std::isfinite(t_target))
       throw Error(fmt::format("{}: the requested time {} is not finite", name_, t_target));
@@ -87,11 +78,8 @@ class AdaptiveIntegrator : public Integrator {
     }
     remember(scene);
   }
-  std::uint64_t steps() const override { return steps_; }
-  // Nothing beyond the scene is saved: a restored run restarts the solver from
-  // the scene's state (at order 1 for Adams), which agrees with the
-  // uninterrupted run to within the tolerances, not bit for bit.
-  void restore_state(const std::vector<double>&, std::uint64_t steps) override {
+  std::uint64_t steps() const { return steps_; }
+  void restore_state(std::uint64_t steps) {
     steps_ = steps;
     scene_ = nullptr;
   }
@@ -109,7 +97,7 @@ class AdaptiveIntegrator : public Integrator {
   virtual std::string flag_name(int flag) const = 0;
 
   static int rhs(sunrealtype t, N_Vector y, N_Vector ydot, void* user) {
-    auto* self = static_cast<AdaptiveIntegrator*>(user);
+    auto* self = static_cast<SundialsDriver*>(user);
     try {
       const double* yy = N_VGetArrayPointer(y);
       double* yd = N_VGetArrayPointer(ydot);
@@ -126,7 +114,7 @@ class AdaptiveIntegrator : public Integrator {
     }
   }
   static void on_error(int code, const char*, const char* function, char* msg, void* user) {
-    auto* self = static_cast<AdaptiveIntegrator*>(user);
+    auto* self = static_cast<SundialsDriver*>(user);
     if (code < 0 || code == 99) {  // errors and warnings (99: CV_WARNING / ARK_WARNING)
       if (!self->messages_.empty()) self->messages_ += "; ";
       self->messages_ += fmt::format("{}: {}", function, msg);
@@ -207,8 +195,144 @@ class AdaptiveIntegrator : public Integrator {
   int small_steps_ = 0;
 };
 
-// The schema entries every adaptive integrator shares.
-inline std::vector<ParamSpec> adaptive_params(double rtol, double atol) {
+namespace {
+
+// CVODE with CV_ADAMS and fixed-point iteration (no Jacobian: the Adams
+// methods are for non-stiff problems).
+class CvodeAdams final : public SundialsDriver {
+ public:
+  CvodeAdams(std::string name, const Params& p, int max_order)
+      : SundialsDriver(std::move(name), p), max_order_(max_order) {}
+  ~CvodeAdams() override { release(); }
+
+ protected:
+  void create(double t0) override {
+    release();
+    mem_ = CVodeCreate(CV_ADAMS, ctx_);
+    if (!mem_) throw Error(name_ + ": CVodeCreate failed");
+    check(CVodeSetErrHandlerFn(mem_, &SundialsDriver::on_error, static_cast<SundialsDriver*>(this)),
+          "SetErrHandlerFn");
+    check(CVodeInit(mem_, &SundialsDriver::rhs, t0, y_), "Init");
+    nls_ = SUNNonlinSol_FixedPoint(y_, 0, ctx_);
+    if (!nls_) throw Error(name_ + ": SUNNonlinSol_FixedPoint failed");
+    check(CVodeSetNonlinearSolver(mem_, nls_), "SetNonlinearSolver");
+    check(CVodeSetUserData(mem_, static_cast<SundialsDriver*>(this)), "SetUserData");
+    check(CVodeSetMaxOrd(mem_, max_order_), "SetMaxOrd");
+    check(CVodeSetMaxHnilWarns(mem_, -1), "SetMaxHnilWarns");
+    configure();
+  }
+  void reinit(double t0) override {
+    check(CVodeReInit(mem_, t0, y_), "ReInit");
+    configure();
+  }
+  void set_stop_time(double t) override { check(CVodeSetStopTime(mem_, t), "SetStopTime"); }
+  int step(double tout, double& t) override {
+    sunrealtype tr = t;
+    const int flag = CVode(mem_, tout, y_, &tr, CV_ONE_STEP);
+    t = tr;
+    return flag;
+  }
+  double last_step() const override {
+    sunrealtype h = 0;
+    CVodeGetLastStep(mem_, &h);
+    return h;
+  }
+  std::string flag_name(int flag) const override {
+    char* s = CVodeGetReturnFlagName(flag);
+    std::string r = s ? s : std::to_string(flag);
+    std::free(s);
+    return r;
+  }
+
+ private:
+  void configure() {
+    check(CVodeSVtolerances(mem_, rtol_, abstol_), "SVtolerances");
+    check(CVodeSetMaxStep(mem_, dt_max_), "SetMaxStep");
+    check(CVodeSetMinStep(mem_, dt_min_), "SetMinStep");
+  }
+  void release() {
+    if (mem_) CVodeFree(&mem_);
+    if (nls_) SUNNonlinSolFree(nls_);
+    mem_ = nullptr;
+    nls_ = nullptr;
+  }
+  void check(int flag, const char* what) const {
+    if (flag != 0) throw Error(fmt::format("{}: CVode{} failed ({})", name_, what, flag));
+  }
+  int max_order_;
+  void* mem_ = nullptr;
+  SUNNonlinearSolver nls_ = nullptr;
+};
+
+// ARKODE ERKStep with a named Butcher table. A restart keeps the last step
+// size as the first guess (error control shrinks it if the new state needs
+// less).
+class ArkodeErk final : public SundialsDriver {
+ public:
+  ArkodeErk(std::string name, const Params& p, std::string table)
+      : SundialsDriver(std::move(name), p), table_(std::move(table)) {
+    ARKodeButcherTable b = ARKodeButcherTable_LoadERKByName(table_.c_str());
+    if (!b) throw Error(fmt::format("{}: '{}' is not an ARKODE ERK table", name_, table_));
+    ARKodeButcherTable_Free(b);
+  }
+  ~ArkodeErk() override { ERKStepFree(&mem_); }
+
+ protected:
+  void create(double t0) override {
+    if (mem_) h_init_ = last_step();
+    ERKStepFree(&mem_);
+    mem_ = ERKStepCreate(&SundialsDriver::rhs, t0, y_, ctx_);
+    if (!mem_) throw Error(name_ + ": ERKStepCreate failed");
+    check(
+        ERKStepSetErrHandlerFn(mem_, &SundialsDriver::on_error, static_cast<SundialsDriver*>(this)),
+        "SetErrHandlerFn");
+    check(ERKStepSetTableName(mem_, table_.c_str()), "SetTableName");
+    configure();
+  }
+  void reinit(double t0) override {
+    h_init_ = last_step();
+    check(ERKStepReInit(mem_, &SundialsDriver::rhs, t0, y_), "ReInit");
+    configure();
+  }
+  void set_stop_time(double t) override { check(ERKStepSetStopTime(mem_, t), "SetStopTime"); }
+  int step(double tout, double& t) override {
+    sunrealtype tr = t;
+    const int flag = ERKStepEvolve(mem_, tout, y_, &tr, ARK_ONE_STEP);
+    t = tr;
+    return flag;
+  }
+  double last_step() const override {
+    sunrealtype h = 0;
+    ERKStepGetLastStep(mem_, &h);
+    return h;
+  }
+  std::string flag_name(int flag) const override {
+    char* s = ERKStepGetReturnFlagName(flag);
+    std::string r = s ? s : std::to_string(flag);
+    std::free(s);
+    return r;
+  }
+
+ private:
+  void configure() {
+    check(ERKStepSetUserData(mem_, static_cast<SundialsDriver*>(this)), "SetUserData");
+    check(ERKStepSVtolerances(mem_, rtol_, abstol_), "SVtolerances");
+    check(ERKStepSetMaxStep(mem_, dt_max_), "SetMaxStep");
+    check(ERKStepSetMinStep(mem_, dt_min_), "SetMinStep");
+    check(ERKStepSetMaxHnilWarns(mem_, -1), "SetMaxHnilWarns");
+    if (h_init_ > 0) check(ERKStepSetInitStep(mem_, h_init_), "SetInitStep");
+  }
+  void check(int flag, const char* what) const {
+    if (flag != 0) throw Error(fmt::format("{}: ERKStep{} failed ({})", name_, what, flag));
+  }
+  std::string table_;
+  void* mem_ = nullptr;
+  double h_init_ = 0;
+};
+
+}  // namespace
+
+std::vector<ParamSpec> adaptive_params(double rtol, double atol) {
   return {positive("rtol", "-", rtol, "relative tolerance"),
           positive("atol", "-", atol,
                    "absolute tolerance in units of the component scales: R_p (positions), "
@@ -218,6 +342,31 @@ inline std::vector<ParamSpec> adaptive_params(double rtol, double atol) {
                    "no force acts and then jump over an interaction"),
           positive("dt_min", "s", 1e-18,
                    "smallest step; an integration needing a smaller one stops with an error")};
+}
+
+AdaptiveIntegrator::AdaptiveIntegrator(std::string name, const Params& p,
+                                       const AdaptiveMethod& method) {
+  switch (method.solver) {
+    case AdaptiveMethod::Solver::cvode_adams:
+      driver_ = std::make_unique<CvodeAdams>(std::move(name), p, method.max_order);
+      return;
+    case AdaptiveMethod::Solver::arkode_erk:
+      driver_ = std::make_unique<ArkodeErk>(std::move(name), p, method.erk_table);
+      return;
+  }
+  throw Error(name + ": unknown SUNDIALS method");
+}
+
+AdaptiveIntegrator::~AdaptiveIntegrator() = default;
+
+void AdaptiveIntegrator::advance_to(Scene& scene, double t_target) {
+  driver_->advance_to(scene, t_target);
+}
+
+std::uint64_t AdaptiveIntegrator::steps() const { return driver_->steps(); }
+
+void AdaptiveIntegrator::restore_state(const std::vector<double>&, std::uint64_t steps) {
+  driver_->restore_state(steps);
 }
 
 }  // namespace coagulum::ode
