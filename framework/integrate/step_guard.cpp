@@ -61,7 +61,9 @@ void StepGuard::check_walls(const Scene& scene) const {
   const double k = wall_stiffness_now(scene, H);
   if (k == 0) return;
   const double w = std::sqrt(k / scene.medium().mass());
-  refuse(w, fmt::format("wall stiffness {:.3g} N/m at gap {:.3g} m", k, H), scene.state.t);
+  // The message is made only for a step that is refused (this runs every step).
+  if (dt_ * w > max_)
+    refuse(w, fmt::format("wall stiffness {:.3g} N/m at gap {:.3g} m", k, H), scene.state.t);
 }
 
 void StepGuard::check_contacts_at(const Scene& scene, double h) const {
