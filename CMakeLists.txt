@@ -5,6 +5,7 @@ set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+include(GNUInstallDirs)
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
@@ -60,7 +61,11 @@ foreach(layer ${COAGULUM_CORE_LAYERS})
 endforeach()
 file(GLOB COAGULUM_PLUGIN_SOURCES CONFIGURE_DEPENDS plugins/*.cpp)
 add_library(coagulum_core SHARED ${COAGULUM_CORE_SOURCES} ${COAGULUM_PLUGIN_SOURCES})
-target_include_directories(coagulum_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+add_library(coagulum::core ALIAS coagulum_core)
+# Includes are written from the tree's root ("framework/api/terms.hpp"); the
+# installed headers keep those paths under include/coagulum.
+target_include_directories(coagulum_core PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/coagulum>)
 target_compile_definitions(coagulum_core PUBLIC COAGULUM_VERSION="${PROJECT_VERSION}")
 target_link_libraries(coagulum_core PUBLIC Eigen3::Eigen yaml-cpp spdlog::spdlog fmt::fmt
   Boost::graph Boost::headers ${CMAKE_DL_LIBS}
@@ -80,6 +85,10 @@ target_link_libraries(coagulum_app PUBLIC coagulum_core)
 find_package(MPI REQUIRED COMPONENTS CXX)
 add_executable(coagulum cli/main.cpp cli/mpi/sweep_mpi.cpp)
 target_link_libraries(coagulum PRIVATE coagulum_app CLI11::CLI11 MPI::MPI_CXX)
+
+# `cmake --install` and `cpack -G DEB` (docs/plugins-authoring.md).
+include(cmake/install.cmake)
+include(cmake/package.cmake)
 
 if(COAGULUM_BENCH)
   add_subdirectory(bench)
@@ -118,6 +127,34 @@ if(COAGULUM_TESTS)
     add_dependencies(${name} example_force duplicate_vdw load_marker coagulum)
     doctest_discover_tests(${name} WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
   endforeach()
+
+  # The installed package: examples/example_force built against `cmake --install`
+  # in a temporary prefix and loaded by the installed program; the Debian package
+  # and its contents. The plug-in is compiled with the flags the core was
+  # compiled with (the sanitizers' included), by the same compiler.
+  get_directory_property(coagulum_compile_options COMPILE_OPTIONS)
+  get_directory_property(coagulum_link_options LINK_OPTIONS)
+  list(JOIN coagulum_compile_options " " coagulum_compile_options)
+  list(JOIN coagulum_link_options " " coagulum_link_options)
+  set(coagulum_plugin_cmake_args
+    "-DCMAKE_CXX_COMPILER=${CMAKE_CXX_COMPILER}"
+    "-DCMAKE_BUILD_TYPE=${CMAKE_BUILD_TYPE}"
+    "-DCMAKE_CXX_FLAGS=${CMAKE_CXX_FLAGS} ${coagulum_compile_options}"
+    "-DCMAKE_MODULE_LINKER_FLAGS=${CMAKE_MODULE_LINKER_FLAGS} ${coagulum_link_options}")
+  if(CMAKE_CXX_COMPILER_LAUNCHER)
+    list(APPEND coagulum_plugin_cmake_args "-DCMAKE_CXX_COMPILER_LAUNCHER=${CMAKE_CXX_COMPILER_LAUNCHER}")
+  endif()
+  add_test(NAME install_find_package
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/install/check_install.sh
+      ${CMAKE_BINARY_DIR} ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_COMMAND} ${coagulum_plugin_cmake_args})
+  add_test(NAME install_debian_package
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/install/check_deb.sh
+      ${CMAKE_BINARY_DIR} ${CMAKE_CPACK_COMMAND})
+  # Both install from the build directory (cmake --install writes its manifest
+  # there): one at a time. A system without dpkg skips the package test.
+  set_tests_properties(install_find_package install_debian_package PROPERTIES
+    RESOURCE_LOCK coagulum_install TIMEOUT 600)
+  set_tests_properties(install_debian_package PROPERTIES SKIP_RETURN_CODE 77)
 endif()
 
 # The fuzz targets: libFuzzer executables (COAGULUM_FUZZ), and with the tests a
