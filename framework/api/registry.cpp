@@ -41,19 +41,6 @@ std::vector<std::string> plugin_dirs_from_environment() {
   return dirs;
 }
 
-const char* kind_name(PluginKind k) {
-  switch (k) {
-    case PluginKind::normal: return "pair (non-contact normal)";
-    case PluginKind::contact: return "pair (contact model)";
-    case PluginKind::contact_term: return "pair (contact sub-model)";
-    case PluginKind::wall: return "wall";
-    case PluginKind::particle: return "particle (fluid)";
-    case PluginKind::domain: return "domain";
-    case PluginKind::integrator: return "integrator";
-  }
-  return "?";
-}
-
 Registry& Registry::global() {
   static Registry r;
   return r;

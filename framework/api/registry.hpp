@@ -10,47 +10,11 @@
 #include <string>
 #include <vector>
 
+#include "framework/api/kinds.hpp"
 #include "framework/api/params.hpp"
 #include "framework/api/terms.hpp"
 
 namespace coagulum {
-
-class Domain;
-class Integrator;
-
-enum class PluginKind { normal, contact, contact_term, wall, particle, domain, integrator };
-const char* kind_name(PluginKind k);
-
-template <class Base>
-struct KindOf;
-template <>
-struct KindOf<NormalTerm> {
-  static constexpr PluginKind value = PluginKind::normal;
-};
-template <>
-struct KindOf<ContactModel> {
-  static constexpr PluginKind value = PluginKind::contact;
-};
-template <>
-struct KindOf<ContactTerm> {
-  static constexpr PluginKind value = PluginKind::contact_term;
-};
-template <>
-struct KindOf<WallTerm> {
-  static constexpr PluginKind value = PluginKind::wall;
-};
-template <>
-struct KindOf<ParticleTerm> {
-  static constexpr PluginKind value = PluginKind::particle;
-};
-template <>
-struct KindOf<Domain> {
-  static constexpr PluginKind value = PluginKind::domain;
-};
-template <>
-struct KindOf<Integrator> {
-  static constexpr PluginKind value = PluginKind::integrator;
-};
 
 struct PluginInfo {
   std::string name;  // the scenario name

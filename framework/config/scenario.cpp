@@ -342,23 +342,15 @@ struct DocumentMarks : YAML::EventHandler {
   }
 };
 
-template <class Base>
-void construct(const PluginInfo& info, const Params& p, const Medium& m) {
-  (void)Registry::global().make<Base>(info.name, p, m);
-}
-
 // Builds a plug-in once and drops it, so that the checks its constructor makes
 // (keys that exclude each other, sizes that leave no room) are reported with the
 // place in the scenario that configures it.
 void construct(const PluginInfo& info, const Params& p, const Medium& m) {
   switch (info.kind) {
-    case PluginKind::normal: construct<NormalTerm>(info, p, m); break;
-    case PluginKind::contact: construct<ContactModel>(info, p, m); break;
-    case PluginKind::contact_term: construct<ContactTerm>(info, p, m); break;
-    case PluginKind::wall: construct<WallTerm>(info, p, m); break;
-    case PluginKind::particle: construct<ParticleTerm>(info, p, m); break;
-    case PluginKind::domain: construct<Domain>(info, p, m); break;
-    case PluginKind::integrator: construct<Integrator>(info, p, m); break;
+#define COAGULUM_KIND_CONSTRUCT(Base, kind_, name_, noun_, section_, count_, slot_) \
+  case PluginKind::kind_: (void)Registry::global().make<Base>(info.name, p, m); break;
+    COAGULUM_PLUGIN_KINDS(COAGULUM_KIND_CONSTRUCT)
+#undef COAGULUM_KIND_CONSTRUCT
   }
 }
 
@@ -574,7 +566,7 @@ Scenario parse_scenario(const std::string& text, const std::string& source,
             fmt::format("expected a mapping of plug-in names, got {}", node_type(in)));
   } else {
     res["interactions"] = YAML::Node(YAML::NodeType::Map);
-    int contact_models = 0;
+    std::map<PluginKind, int> taken;  // plug-ins of the kinds a scene takes one of
     std::map<std::string, YAML::Mark> seen;
     if (in.IsMap())
       for (const auto& kv : in) {
@@ -583,18 +575,17 @@ Scenario parse_scenario(const std::string& text, const std::string& source,
         const std::string& name = *key;
         const std::string path = "interactions." + name;
         const PluginInfo* info = Registry::global().find(name);
-        if (info && (info->kind == PluginKind::domain || info->kind == PluginKind::integrator)) {
+        if (info && !is_interaction(info->kind)) {
           v.error(kv.first, path,
                   fmt::format("'{}' is not an interaction but a plug-in of kind {}; name it as "
                               "{}.kind instead",
-                              name, kind_name(info->kind), kind_name(info->kind)));
+                              name, kind_name(info->kind), kind_info(info->kind).section));
           continue;
         }
         if (!info) {
           std::vector<std::string> known;
           for (const PluginInfo* p : Registry::global().all())
-            if (p->kind != PluginKind::domain && p->kind != PluginKind::integrator)
-              known.push_back(p->name);
+            if (is_interaction(p->kind)) known.push_back(p->name);
           v.error(
               kv.first, path,
               fmt::format("unknown interaction plug-in '{}'; registered: {} (out-of-tree plug-ins "
@@ -602,8 +593,8 @@ Scenario parse_scenario(const std::string& text, const std::string& source,
                           name, join(known)));
           continue;
         }
-        if (info->kind == PluginKind::contact && ++contact_models > 1)
-          v.error(kv.first, path, "a scene takes one contact model");
+        if (kind_info(info->kind).count == KindCount::one && ++taken[info->kind] > 1)
+          v.error(kv.first, path, fmt::format("a scene takes one {}", kind_info(info->kind).noun));
         res["interactions"][name] = YAML::Node(YAML::NodeType::Map);
         sc.interactions.emplace_back(
             name, v.section(kv.second, path, info->schema, res["interactions"][name]));

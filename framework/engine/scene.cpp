@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <type_traits>
 #ifdef _OPENMP
 #include <omp.h>
 #else
@@ -14,6 +15,7 @@ static int omp_get_num_threads() { return 1; }
 #endif
 
 #include "framework/api/error.hpp"
+#include "framework/api/integrator.hpp"
 #include "framework/api/registry.hpp"
 #include "framework/config/scenario.hpp"
 
@@ -65,32 +67,40 @@ std::unique_ptr<Scene> Scene::build(const Scenario& sc, bool place) {
   auto make_err = [&](const std::string& name, const std::exception& e) {
     return Error(fmt::format("{}: interactions.{}: {}", sc.source, name, e.what()));
   };
-  std::vector<std::unique_ptr<NormalTerm>> normal;
-  std::unique_ptr<ContactModel> contact;
-  std::vector<std::unique_ptr<ContactTerm>> contact_terms;
-  std::vector<std::unique_ptr<WallTerm>> walls;
-  std::vector<std::unique_ptr<ParticleTerm>> particles;
+  // The plug-ins by kind, as the kind table lays them out (domain and
+  // integrator are built below and by the caller).
+  struct Slots {
+#define COAGULUM_KIND_SLOT(Base, kind_, name_, noun_, section_, count_, slot_)   \
+  std::conditional_t<KindCount::count_ == KindCount::one, std::unique_ptr<Base>, \
+                     std::vector<std::unique_ptr<Base>>>                         \
+      slot_;
+    COAGULUM_PLUGIN_KINDS(COAGULUM_KIND_SLOT)
+#undef COAGULUM_KIND_SLOT
+  } slots;
+  auto put = [](auto& slot, auto p) {
+    if constexpr (requires { slot.push_back(std::move(p)); })
+      slot.push_back(std::move(p));
+    else
+      slot = std::move(p);
+  };
   for (const auto& [name, params] : sc.interactions) {
     const PluginInfo* info = reg.find(name);
     try {
       switch (info->kind) {
-        case PluginKind::normal:
-          normal.push_back(reg.make<NormalTerm>(name, params, sc.medium));
-          break;
-        case PluginKind::contact: contact = reg.make<ContactModel>(name, params, sc.medium); break;
-        case PluginKind::contact_term:
-          contact_terms.push_back(reg.make<ContactTerm>(name, params, sc.medium));
-          break;
-        case PluginKind::wall: walls.push_back(reg.make<WallTerm>(name, params, sc.medium)); break;
-        case PluginKind::particle:
-          particles.push_back(reg.make<ParticleTerm>(name, params, sc.medium));
-          break;
-        default: break;
+#define COAGULUM_KIND_MAKE(Base, kind_, name_, noun_, section_, count_, slot_) \
+  case PluginKind::kind_: put(slots.slot_, reg.make<Base>(name, params, sc.medium)); break;
+        COAGULUM_PLUGIN_KINDS(COAGULUM_KIND_MAKE)
+#undef COAGULUM_KIND_MAKE
       }
     } catch (const Error& e) {
       throw make_err(name, e);
     }
   }
+  auto& normal = slots.normal_terms;
+  auto& contact = slots.contact_model;
+  auto& contact_terms = slots.contact_terms;
+  auto& walls = slots.wall_terms;
+  auto& particles = slots.particle_terms;
   std::unique_ptr<NormalProfile> profile;
   try {
     profile = std::make_unique<NormalProfile>(std::move(normal), std::move(contact));
