@@ -255,7 +255,7 @@ std::string profile_phases(Scene& scene, const Scenario& sc, const std::function
       const PluginInfo* info = Registry::global().find(it.first);
       if (info && keep(info->kind)) s.interactions.push_back(it);
     }
-    auto sub = Scene::build(s, false);
+    auto sub = Scene::build(compose(s), false);
     sub->state = scene.state;
     sub->end_step();
     return sub;
@@ -369,7 +369,7 @@ int main(int argc, char** argv) {
       std::vector<std::string> all = sets;
       all.insert(all.end(), warm_sets.begin(), warm_sets.end());
       const Scenario wsc = warm_sets.empty() ? sc : load_scenario(file, all);
-      auto wscene = Scene::build(wsc);
+      auto wscene = Scene::build(compose(wsc));
       auto integ =
           Registry::global().make<Integrator>(wsc.integrator_kind, wsc.integrator, wsc.medium);
       const double dt = wsc.integrator.get("dt", 1e-10);
@@ -388,7 +388,7 @@ int main(int argc, char** argv) {
       if (warm_sets.empty()) {
         scene = std::move(wscene);
       } else {
-        scene = Scene::build(sc, false);
+        scene = Scene::build(compose(sc), false);
         transfer(*wscene, *scene);
       }
       warm_s = seconds_since(t0);

@@ -190,15 +190,15 @@ int main(int argc, char** argv) {
       print_plugins(markdown);
     } else if (c_validate->parsed()) {
       const Scenario sc = load(file, sets);
-      Scene::build(sc, false);
+      Scene::build(compose(sc), false);
       fmt::print("{}: valid ({} interaction plug-ins, domain {}, integrator {})\n", file,
                  sc.interactions.size(), sc.domain_kind, sc.integrator_kind);
     } else if (c_curve->parsed()) {
       const Scenario sc = load(file, sets);
-      fmt::print("{}", force_curve_table(*Scene::build(sc, false), h_min, h_max, n));
+      fmt::print("{}", force_curve_table(*Scene::build(compose(sc), false), h_min, h_max, n));
     } else if (c_barrier->parsed()) {
       const Scenario sc = load(file, sets);
-      for (const auto& [k, v] : barrier_report(*Scene::build(sc, false)))
+      for (const auto& [k, v] : barrier_report(*Scene::build(compose(sc), false)))
         fmt::print("{}: {}\n", k, v);
     } else if (c_pec->parsed()) {
       for (const auto& [k, v] : pec_report(find_pec(load(file, sets), pec_opt)))

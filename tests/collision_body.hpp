@@ -99,7 +99,7 @@ inline BounceResult conservative_bounce(const std::string& integrator,
   all.insert(all.end(), sets.begin(), sets.end());
   Scenario sc = collision_scenario(integrator, all, false);
   sc.domain.set("Pe", through_contact ? crossing_Pe(sc) : 5.0);
-  auto scene = Scene::build(sc);
+  auto scene = Scene::build(compose(sc));
   auto in = Registry::global().make<Integrator>(sc.integrator_kind, sc.integrator, sc.medium);
   const double E0 = energy(*scene), h0 = sc.domain["h0"], dt = sc.run["sample_dt"];
   BounceResult r;
@@ -126,7 +126,7 @@ inline BounceResult conservative_bounce(const std::string& integrator,
 inline double sample_times(const std::string& integrator, const std::vector<std::string>& sets) {
   Scenario sc = collision_scenario(integrator, sets);
   sc.domain.set("Pe", crossing_Pe(sc));  // in contact by the last time
-  auto many = Scene::build(sc), one = Scene::build(sc);
+  auto many = Scene::build(compose(sc)), one = Scene::build(compose(sc));
   auto in_many = Registry::global().make<Integrator>(sc.integrator_kind, sc.integrator, sc.medium);
   auto in_one = Registry::global().make<Integrator>(sc.integrator_kind, sc.integrator, sc.medium);
   std::vector<double> times;
@@ -165,7 +165,7 @@ inline ObliqueResult oblique_capture(const std::string& integrator,
   std::vector<std::string> all = {"domain.Pe=50"};
   all.insert(all.end(), sets.begin(), sets.end());
   const Scenario sc = collision_scenario(integrator, all, true, true);
-  auto scene = Scene::build(sc);
+  auto scene = Scene::build(compose(sc));
   auto in = Registry::global().make<Integrator>(sc.integrator_kind, sc.integrator, sc.medium);
   State& s = scene->state;
   s.y[1] = 0.6 * sc.medium.R_p;
@@ -196,7 +196,7 @@ inline double restart_on_change(const std::string& integrator) {
   auto make = [&] {
     return Registry::global().make<Integrator>(sc.integrator_kind, sc.integrator, sc.medium);
   };
-  auto a = Scene::build(sc), c = Scene::build(sc), u = Scene::build(sc);
+  auto a = Scene::build(compose(sc)), c = Scene::build(compose(sc)), u = Scene::build(compose(sc));
   auto in = make(), fresh = make(), unchanged = make();
   in->advance_to(*a, 1e-8);
   unchanged->advance_to(*u, 1e-8);

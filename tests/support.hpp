@@ -14,7 +14,7 @@ namespace coagulum::test {
 
 // A scene from scenario text (not placed unless asked).
 inline std::unique_ptr<Scene> scene_from(const std::string& yaml, bool place = false) {
-  return Scene::build(parse_scenario(yaml, "<test>"), place);
+  return Scene::build(compose(parse_scenario(yaml, "<test>")), place);
 }
 
 inline std::string source_path(const std::string& rel) {

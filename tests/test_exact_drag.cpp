@@ -42,7 +42,7 @@ struct Free {
 Free relax_one(const std::string& integrator, double y, double vx0, double w0, double t,
                int calls = 1) {
   const Scenario sc = cell_scenario(integrator, drag_only);
-  auto scene = Scene::build(sc, false);
+  auto scene = Scene::build(compose(sc), false);
   scene->state.resize(1);
   scene->state.x[0] = 1e-6;
   scene->state.y[0] = y;
@@ -99,7 +99,7 @@ TEST_CASE("exact drag: many short calls equal one long call on the step grid") {
 
 TEST_CASE("exact drag: the forces it kicks with leave out exactly the drag terms") {
   const Scenario sc = cell_scenario("{kind: verlet, drag: exact}", drag_only);
-  auto scene = Scene::build(sc, false);
+  auto scene = Scene::build(compose(sc), false);
   scene->state.resize(1);
   scene->state.y[0] = 2e-6;
   scene->state.vx[0] = 1.0;
@@ -133,7 +133,7 @@ TEST_CASE("exact drag: the sheared paper scene converges at second order") {
         "interactions:\n" +
             all + "integrator: " + integrator + "\n",
         "<test>");
-    auto scene = Scene::build(sc, true);
+    auto scene = Scene::build(compose(sc), true);
     auto in = integrator_of(sc);
     in->advance_to(*scene, 2e-7);
     return scene->state;
@@ -156,7 +156,7 @@ TEST_CASE("the wall guard looks at the particle nearest a wall - not at zero gap
   const char* wall = "  hydration_wall: {}\n  stokes_drag: {}\n  fluid_torque: {}\n";
   auto advance = [&](double gap) {
     const Scenario sc = cell_scenario("{kind: verlet, dt: 4e-10, drag: exact}", wall);
-    auto scene = Scene::build(sc, false);
+    auto scene = Scene::build(compose(sc), false);
     scene->state.resize(1);
     scene->state.y[0] = sc.medium.R_p + gap;
     scene->state.vx[0] = 0;
@@ -198,7 +198,7 @@ TEST_CASE("the fused drag loop gives the forces of the terms' own add()") {
   // A shear cell reports its flow as linear, so compute fuses the drag; the
   // same particles through add() must get the same forces.
   const Scenario sc = cell_scenario("{kind: verlet}", drag_only);
-  auto scene = Scene::build(sc, true);
+  auto scene = Scene::build(compose(sc), true);
   Forces f;
   scene->compute(scene->state, nullptr, f, nullptr);
   std::mt19937_64 rng(4);

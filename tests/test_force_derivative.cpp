@@ -143,8 +143,8 @@ TEST_CASE("every registered wall term: F = -dU/dH over its range") {
 }
 
 TEST_CASE("the joined normal profile of two_particles: F = -dU/dh on both branches") {
-  const auto scene =
-      Scene::build(load_scenario(test::source_path("scenarios/two_particles.yaml")), false);
+  const auto scene = Scene::build(
+      compose(load_scenario(test::source_path("scenarios/two_particles.yaml"))), false);
   const NormalProfile& p = scene->profile();
   const double hx = p.h_x();
   REQUIRE(hx > 0);

@@ -19,7 +19,8 @@ namespace ref = coagulum::test::reference;
 namespace {
 
 std::unique_ptr<Scene> two_particles() {
-  return Scene::build(load_scenario(test::source_path("scenarios/two_particles.yaml")), false);
+  return Scene::build(compose(load_scenario(test::source_path("scenarios/two_particles.yaml"))),
+                      false);
 }
 
 // A scene whose only pair term is the contact model: JKR unshifted.

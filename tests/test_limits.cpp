@@ -100,7 +100,7 @@ TEST_CASE("limits: a shear cell with no particle is refused naming domain.phi") 
 TEST_CASE("limits: a dilute shear cell places its particles and lists their pairs") {
   // 64 particles in 1 cm: a cell grid of particle diameters would hold 5e9 cells.
   const Scenario sc = load_scenario(quickstart(), {"domain.L=1e-2", "domain.phi=1e-8"});
-  auto scene = Scene::build(sc, true);
+  auto scene = Scene::build(compose(sc), true);
   const State& s = scene->state;
   REQUIRE(s.size() == 64);
   const double R = sc.medium.R_p;
@@ -317,7 +317,7 @@ TEST_CASE("limits: every usage error exits with status 64") {
 TEST_CASE("limits: the fixed-step integrators refuse an interval of more than 1e15 steps") {
   const Scenario sc = load_scenario(test::source_path("scenarios/two_particles.yaml"));
   for (const std::string kind : {"verlet", "rk"}) {
-    auto scene = Scene::build(sc, true);
+    auto scene = Scene::build(compose(sc), true);
     Params p = Params::defaults(Registry::global().find(kind)->schema);
     p.set("dt", 1e-308);
     if (kind == "rk") p.set_str("method", "rk4");

@@ -114,7 +114,8 @@ struct PairScan {
 
 class PairProbe {
  public:
-  PairProbe() : scene_(Scene::build(parse_scenario(scenario(kPairTerms), "<pairs>"), false)) {
+  PairProbe()
+      : scene_(Scene::build(compose(parse_scenario(scenario(kPairTerms), "<pairs>")), false)) {
     scene_->state.resize(2);
   }
   PairScan scan(const Scene& full, const State& s) {
@@ -180,7 +181,7 @@ long double momentum(double m, const Eigen::ArrayXd& v) {
 
 TEST_CASE("momentum balance: the momentum change equals the impulse of drag and walls") {
   const Scenario sc = parse_scenario(scenario(kPairTerms + kOtherTerms), "<momentum>");
-  auto scene = Scene::build(sc);
+  auto scene = Scene::build(compose(sc));
   State& s = scene->state;
   const std::size_t n = s.size();
   REQUIRE(n == 57);

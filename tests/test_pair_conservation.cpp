@@ -30,13 +30,13 @@ const std::string ro = "  rolling: { theta_crit: 0.01 }\n";
 // A composition, and the scale of each history slot in file order (sliding:
 // stretches of ~nm, so that the Coulomb limit is reached in part of the
 // samples; rolling: up to 2 xi_crit).
-struct Composition {
+struct TermSet {
   std::string name, interactions;
   std::vector<double> history_scale;
   bool contact;
 };
 
-const std::vector<Composition> compositions = {
+const std::vector<TermSet> compositions = {
     {"vdw", vdw, {}, false},
     {"edl", edl, {}, false},
     {"vdw+edl", vdw + edl, {}, false},
@@ -83,7 +83,7 @@ double random_h(const Scene& scene, bool contact, Sampler& r) {
 TEST_CASE(
     "pair terms: f_i = -f_j and angular momentum balance for each term alone and all together") {
   const ref::Material mat;
-  for (const Composition& comp : compositions) {
+  for (const TermSet& comp : compositions) {
     CAPTURE(comp.name);
     auto scene = ref::free_scene(comp.interactions);
     Sampler r;
@@ -131,7 +131,7 @@ TEST_CASE(
 TEST_CASE(
     "a bonded pair in rigid rotation has v_s = v_L = 0 and so no tangential force and no couple") {
   const ref::Material mat;
-  for (const Composition& comp :
+  for (const TermSet& comp :
        {compositions[5], compositions[6], compositions[7], compositions[8]}) {
     CAPTURE(comp.name);
     auto scene = ref::free_scene(comp.interactions);

@@ -8,6 +8,7 @@
 #include <fmt/format.h>
 #include <link.h>
 #include <sys/wait.h>
+#include <yaml-cpp/yaml.h>
 
 #include <cmath>
 #include <cstdio>
@@ -147,10 +148,10 @@ TEST_CASE("registry: a scenario listing the example library composes its term") 
   CHECK(canonical(sc.plugin_libraries[0]) == canonical(example_lib));
   CHECK(sc.has_interaction("example_exponential"));
   CHECK(sc.interaction("example_exponential")["B"] == 2e-20);
-  CHECK(sc.resolved["plugins"][0].as<std::string>() == example_lib);
+  CHECK(YAML::Load(sc.resolved_yaml)["plugins"][0].as<std::string>() == example_lib);
 
   // The profile is vdw plus the plug-in's term, force-shifted at its cutoff.
-  const auto with = Scene::build(sc, false);
+  const auto with = Scene::build(compose(sc), false);
   const auto vdw_only = test::scene_from(
       "scenario: ref\ndomain: {kind: free}\ninteractions:\n  vdw: {A_H: 1.3e-20, h_cut: 30e-9}\n");
   const double B = 2e-20, lambda = 1e-9, h_cut = 20e-9;

@@ -4,6 +4,7 @@
 #include <doctest/doctest.h>
 #include <fmt/format.h>
 #include <sys/wait.h>
+#include <yaml-cpp/yaml.h>
 
 #include <algorithm>
 #include <cstdint>
@@ -287,7 +288,7 @@ TEST_CASE("validation: seeds take the whole 64-bit range - and a byte-order mark
       "interactions: {}\n",
       "<text>");
   CHECK(sc.seed == std::numeric_limits<std::uint64_t>::max());
-  CHECK(sc.resolved["seed"].as<std::uint64_t>() == sc.seed);
+  CHECK(YAML::Load(sc.resolved_yaml)["seed"].as<std::uint64_t>() == sc.seed);
 }
 
 TEST_CASE("validation: empty sections take their defaults") {
@@ -301,7 +302,7 @@ TEST_CASE("validation: empty sections take their defaults") {
 
 TEST_CASE("validation: the resolved scenario holds every default") {
   const Scenario sc = parse_scenario(good_text, "<text>");
-  const YAML::Node& r = sc.resolved;
+  const YAML::Node r = YAML::Load(sc.resolved_yaml);
   CHECK(r["scenario"].as<std::string>() == "good");
   CHECK(r["seed"].as<std::uint64_t>() == 1);
   CHECK(r["material"]["R_p"].as<double>() == 50e-9);
@@ -324,7 +325,7 @@ TEST_CASE("validation: the resolved scenario holds every default") {
   CHECK(sc.interactions[2].first == "normal_dissipation");
   // And the resolved text loads back to the same scenario.
   const Scenario again = parse_scenario(YAML::Dump(r), "<resolved>");
-  CHECK(YAML::Dump(again.resolved) == YAML::Dump(r));
+  CHECK(YAML::Dump(YAML::Load(again.resolved_yaml)) == YAML::Dump(r));
 }
 
 TEST_CASE("validation: --set overrides a value - and the resolved scenario shows it") {
@@ -332,7 +333,7 @@ TEST_CASE("validation: --set overrides a value - and the resolved scenario shows
       load_scenario(test::source_path("scenarios/two_particles.yaml"),
                     {"interactions.edl.psi0=-0.03", "seed=11", "integrator.dt=2e-11"});
   CHECK(sc.interaction("edl")["psi0"] == -0.03);
-  CHECK(sc.resolved["interactions"]["edl"]["psi0"].as<double>() == -0.03);
+  CHECK(YAML::Load(sc.resolved_yaml)["interactions"]["edl"]["psi0"].as<double>() == -0.03);
   CHECK(sc.seed == 11);
   CHECK(sc.integrator["dt"] == 2e-11);
   // A key the file leaves out, and a whole section it leaves out.

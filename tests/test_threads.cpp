@@ -80,7 +80,7 @@ Run run(int threads) {
   (void)threads;
 #endif
   const Scenario sc = parse_scenario(kCell, "<threads>");
-  auto scene = Scene::build(sc);
+  auto scene = Scene::build(compose(sc));
   REQUIRE(scene->state.size() == 637);
   auto in = Registry::global().make<Integrator>(sc.integrator_kind, sc.integrator, sc.medium);
   Run r;
@@ -161,7 +161,7 @@ TEST_CASE("threads: a team smaller than asked for gives the forces of the serial
   // the buffer of the absent second thread was added all the same: stale forces
   // from an earlier evaluation, or (never filled) a crash.
   const Scenario sc = parse_scenario(kCell, "<threads>");
-  auto scene = Scene::build(sc);
+  auto scene = Scene::build(compose(sc));
   auto in = Registry::global().make<Integrator>(sc.integrator_kind, sc.integrator, sc.medium);
   const State a = scene->state;
   in->advance_to(*scene, 20 * kDt);  // another state, with contacts

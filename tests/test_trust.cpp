@@ -7,6 +7,7 @@
 #include <doctest/doctest.h>
 #include <fmt/format.h>
 #include <sys/wait.h>
+#include <yaml-cpp/yaml.h>
 
 #include <cstdio>
 #include <cstdlib>
@@ -234,7 +235,7 @@ TEST_CASE("trust: a relative name is found beside the scenario file - then in th
   const Scenario sc = load_scenario(sub);
   REQUIRE(sc.plugin_libraries.size() == 1);
   CHECK(sc.plugin_libraries[0] == beside);
-  CHECK(sc.resolved["plugins"][0].as<std::string>() == beside);
+  CHECK(YAML::Load(sc.resolved_yaml)["plugins"][0].as<std::string>() == beside);
 }
 
 TEST_CASE("trust: consent by --allow-plugins - by --plugin-dir - by COAGULUM_PLUGIN_DIRS") {

@@ -26,7 +26,7 @@ void require_two_particle_test(const Scenario& sc) {
 
 double pec_theory(const Scenario& sc) {
   require_two_particle_test(sc);
-  const auto scene = Scene::build(sc, false);
+  const auto scene = Scene::build(compose(sc), false);
   const NormalProfile& p = scene->profile();
   if (!p.contact())
     throw Error(
@@ -50,7 +50,7 @@ Trial collide(const Scenario& base, double Pe, const PecOptions& opt) {
   if (!(Pe > 0)) throw Error(fmt::format("pec: a trial needs Pe > 0, got {}", Pe));
   Scenario sc = base;  // the trial's own scenario: domain.Pe = Pe
   sc.domain.set("Pe", Pe);
-  const auto scene = Scene::build(sc);
+  const auto scene = Scene::build(compose(sc));
   auto integrator =
       Registry::global().make<Integrator>(sc.integrator_kind, sc.integrator, sc.medium);
   if (scene->state.size() != 2)

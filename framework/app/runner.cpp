@@ -446,13 +446,6 @@ int thread_count() {
 #endif
 }
 
-std::string emit(const YAML::Node& n) {
-  YAML::Emitter out;
-  out.SetDoublePrecision(17);
-  out << n;
-  return out.c_str();
-}
-
 // The first place where two resolved scenarios differ, ignoring what a resumed
 // run may change: the run's end and output cadence, and the analysis. a is
 // the checkpoint's; b_absent says where a key only a has is missing.
@@ -684,7 +677,7 @@ RunResult run_in(const Scenario& sc, const RunOptions& opt) {
           "--resume: the scenario stored in {} differs from the one in {}, at {}: they are not of "
           "the same run; --overwrite starts the run afresh",
           traj_path.string(), ckpt_path.string(), d));
-    if (const auto d = first_difference(saved, sc.resolved, ""); !d.empty())
+    if (const auto d = first_difference(saved, YAML::Load(sc.resolved_yaml), ""); !d.empty())
       throw Error(fmt::format(
           "--resume: the scenario differs from the one {} was written with, at {}; only run.t_end, "
           "run.checkpoint_every, run.trajectory_every and the analysis section may change",
@@ -700,10 +693,10 @@ RunResult run_in(const Scenario& sc, const RunOptions& opt) {
   LogScope log((dir / "run.log").string(), opt.resume);
   SignalScope signals(opt.handle_signals);
 
-  auto scene = Scene::build(sc, !opt.resume);
+  auto scene = Scene::build(compose(sc), !opt.resume);
   auto integrator =
       Registry::global().make<Integrator>(sc.integrator_kind, sc.integrator, sc.medium);
-  const std::string scenario_yaml = emit(sc.resolved);
+  const std::string scenario_yaml = sc.resolved_yaml;
   const std::size_t n_samples = sample_count(sc);
   const auto checkpoint_every = static_cast<std::size_t>(sc.run.get("checkpoint_every", 100));
   const auto trajectory_every = static_cast<std::size_t>(sc.run.get("trajectory_every", 1));
@@ -946,7 +939,7 @@ RunResult run_scenario(const Scenario& sc, const RunOptions& opt) {
 Summary analyze_trajectory(const std::string& path, std::optional<double> h_bond) {
   TrajectoryReader in(path);
   const Scenario sc = parse_scenario(in.scenario_yaml(), path + ":/parameters/scenario_yaml");
-  auto scene = Scene::build(sc, false);
+  auto scene = Scene::build(compose(sc), false);
   const AnalysisSetup a = analysis_setup(sc, *scene, in.particles(), h_bond);
   const auto times = in.frame_times();
   std::vector<SeriesPoint> series;

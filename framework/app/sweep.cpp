@@ -489,7 +489,8 @@ SweepPlan parse_sweep(const std::string& text, const std::string& source,
     for (const auto& [k, _] : o)
       if (std::find(plan.keys.begin(), plan.keys.end(), k) == plan.keys.end())
         plan.keys.push_back(k);
-  for (const auto& k : plan.keys) plan.base_values.push_back(lookup(base.resolved, k));
+  for (const auto& k : plan.keys)
+    plan.base_values.push_back(lookup(YAML::Load(base.resolved_yaml), k));
 
   std::map<std::string, int> last_uses;
   for (const auto& k : plan.keys) ++last_uses[last_component(k)];

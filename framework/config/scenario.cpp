@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 #include <yaml-cpp/eventhandler.h>
+#include <yaml-cpp/yaml.h>
 
 #include <algorithm>
 #include <charconv>
@@ -16,6 +17,7 @@
 #include "framework/api/error.hpp"
 #include "framework/api/integrator.hpp"
 #include "framework/api/registry.hpp"
+#include "framework/config/compose.hpp"
 
 namespace coagulum {
 
@@ -342,18 +344,6 @@ struct DocumentMarks : YAML::EventHandler {
   }
 };
 
-// Builds a plug-in once and drops it, so that the checks its constructor makes
-// (keys that exclude each other, sizes that leave no room) are reported with the
-// place in the scenario that configures it.
-void construct(const PluginInfo& info, const Params& p, const Medium& m) {
-  switch (info.kind) {
-#define COAGULUM_KIND_CONSTRUCT(Base, kind_, name_, noun_, section_, count_, slot_) \
-  case PluginKind::kind_: (void)Registry::global().make<Base>(info.name, p, m); break;
-    COAGULUM_PLUGIN_KINDS(COAGULUM_KIND_CONSTRUCT)
-#undef COAGULUM_KIND_CONSTRUCT
-  }
-}
-
 // Why a scenario name cannot be a directory of its own (empty when it can).
 std::string name_problem(const std::string& name) {
   if (name.empty()) return "the name is empty";
@@ -666,22 +656,13 @@ Scenario parse_scenario(const std::string& text, const std::string& source,
   res["numerics"] = YAML::Node(YAML::NodeType::Map);
   sc.numerics = v.section(root["numerics"], "numerics", numerics_schema(), res["numerics"]);
 
+  // Composing builds every plug-in, so that the checks their constructors make
+  // are reported at the place that configures each.
   if (v.errors().empty()) {
     sc.medium = Medium::from(sc.material, sc.fluid);
-    const Registry& reg = Registry::global();
-    auto probe = [&](const std::string& name, const Params& p, const YAML::Node& at,
-                     const std::string& path) {
-      try {
-        construct(*reg.find(name), p, sc.medium);
-      } catch (const std::exception& e) {
-        v.error(at, path, e.what());
-      }
-    };
-    for (std::size_t k = 0; k < sc.interactions.size(); ++k)
-      probe(sc.interactions[k].first, sc.interactions[k].second, interaction_keys[k],
-            "interactions." + sc.interactions[k].first);
-    probe(sc.domain_kind, sc.domain, root["domain"], "domain");
-    probe(sc.integrator_kind, sc.integrator, root["integrator"], "integrator");
+    compose(sc, [&](const std::string& path, std::size_t k, const std::exception& e) {
+      v.error(k < interaction_keys.size() ? interaction_keys[k] : root[path], path, e.what());
+    });
   }
 
   if (!v.errors().empty()) {
@@ -690,7 +671,10 @@ Scenario parse_scenario(const std::string& text, const std::string& source,
     for (const auto& e : v.errors()) msg += "\n  " + e;
     throw Error(msg);
   }
-  sc.resolved = res;
+  YAML::Emitter out;
+  out.SetDoublePrecision(17);
+  out << res;
+  sc.resolved_yaml = out.c_str();
   return sc;
 }
 

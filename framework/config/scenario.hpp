@@ -1,6 +1,4 @@
 #pragma once
-#include <yaml-cpp/yaml.h>
-
 #include <cstddef>
 #include <cstdint>
 #include <string>
@@ -29,7 +27,10 @@ struct Scenario {
   Params analysis;                            // the kinetic analysis (MODEL.md §4)
   Params numerics;                            // how the forces are evaluated
   std::vector<std::string> plugin_libraries;  // as resolved paths
-  YAML::Node resolved;                        // the whole scenario with defaults filled in
+  // The whole scenario with defaults filled in, as YAML text (doubles to 17
+  // digits): itself a valid scenario that loads to this one. YAML::Load gives
+  // the tree.
+  std::string resolved_yaml;
 
   bool has_interaction(const std::string& name) const;
   const Params& interaction(const std::string& name) const;

@@ -5,7 +5,6 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <type_traits>
 #ifdef _OPENMP
 #include <omp.h>
 #else
@@ -15,9 +14,6 @@ static int omp_get_num_threads() { return 1; }
 #endif
 
 #include "framework/api/error.hpp"
-#include "framework/api/integrator.hpp"
-#include "framework/api/registry.hpp"
-#include "framework/config/scenario.hpp"
 
 namespace coagulum {
 
@@ -62,66 +58,23 @@ Scene::Scene(Medium medium, std::unique_ptr<Domain> domain, std::unique_ptr<Norm
                        r_near);
 }
 
-std::unique_ptr<Scene> Scene::build(const Scenario& sc, bool place) {
-  const Registry& reg = Registry::global();
-  auto make_err = [&](const std::string& name, const std::exception& e) {
-    return Error(fmt::format("{}: interactions.{}: {}", sc.source, name, e.what()));
-  };
-  // The plug-ins by kind, as the kind table lays them out (domain and
-  // integrator are built below and by the caller).
-  struct Slots {
-#define COAGULUM_KIND_SLOT(Base, kind_, name_, noun_, section_, count_, slot_)   \
-  std::conditional_t<KindCount::count_ == KindCount::one, std::unique_ptr<Base>, \
-                     std::vector<std::unique_ptr<Base>>>                         \
-      slot_;
-    COAGULUM_PLUGIN_KINDS(COAGULUM_KIND_SLOT)
-#undef COAGULUM_KIND_SLOT
-  } slots;
-  auto put = [](auto& slot, auto p) {
-    if constexpr (requires { slot.push_back(std::move(p)); })
-      slot.push_back(std::move(p));
-    else
-      slot = std::move(p);
-  };
-  for (const auto& [name, params] : sc.interactions) {
-    const PluginInfo* info = reg.find(name);
-    try {
-      switch (info->kind) {
-#define COAGULUM_KIND_MAKE(Base, kind_, name_, noun_, section_, count_, slot_) \
-  case PluginKind::kind_: put(slots.slot_, reg.make<Base>(name, params, sc.medium)); break;
-        COAGULUM_PLUGIN_KINDS(COAGULUM_KIND_MAKE)
-#undef COAGULUM_KIND_MAKE
-      }
-    } catch (const Error& e) {
-      throw make_err(name, e);
-    }
-  }
-  auto& normal = slots.normal_terms;
-  auto& contact = slots.contact_model;
-  auto& contact_terms = slots.contact_terms;
-  auto& walls = slots.wall_terms;
-  auto& particles = slots.particle_terms;
+std::unique_ptr<Scene> Scene::build(Composition c, bool place) {
   std::unique_ptr<NormalProfile> profile;
   try {
-    profile = std::make_unique<NormalProfile>(std::move(normal), std::move(contact));
+    profile =
+        std::make_unique<NormalProfile>(std::move(c.normal_terms), std::move(c.contact_model));
   } catch (const Error& e) {
-    throw Error(fmt::format("{}: interactions: {}", sc.source, e.what()));
+    throw Error(fmt::format("{}: interactions: {}", c.source, e.what()));
   }
-  profile->tabulate(static_cast<int>(sc.numerics["pair_table"]), 2 * sc.medium.R_p);
-  std::unique_ptr<Domain> domain;
-  try {
-    domain = reg.make<Domain>(sc.domain_kind, sc.domain, sc.medium);
-  } catch (const Error& e) {
-    throw Error(fmt::format("{}: domain: {}", sc.source, e.what()));
-  }
-  auto scene =
-      std::make_unique<Scene>(sc.medium, std::move(domain), std::move(profile),
-                              std::move(contact_terms), std::move(walls), std::move(particles));
+  profile->tabulate(c.pair_table, 2 * c.medium.R_p);
+  auto scene = std::make_unique<Scene>(c.medium, std::move(c.domain), std::move(profile),
+                                       std::move(c.contact_terms), std::move(c.wall_terms),
+                                       std::move(c.particle_terms));
   if (place) {
     try {
-      scene->domain().initialize(scene->state, sc.seed);
+      scene->domain().initialize(scene->state, c.seed);
     } catch (const Error& e) {
-      throw Error(fmt::format("{}: domain: {}", sc.source, e.what()));
+      throw Error(fmt::format("{}: domain: {}", c.source, e.what()));
     }
     scene->sort_spatially();
     scene->end_step();

@@ -8,12 +8,11 @@
 #include "framework/api/domain.hpp"
 #include "framework/api/state.hpp"
 #include "framework/api/terms.hpp"
+#include "framework/config/compose.hpp"
 #include "framework/engine/neighbors.hpp"
 #include "framework/engine/profile.hpp"
 
 namespace coagulum {
-
-struct Scenario;
 
 // Forces and torques on every particle (N, N m).
 struct Forces {
@@ -36,9 +35,11 @@ struct Contact {
 // A scene: the state plus exactly the plug-ins its scenario composes.
 class Scene {
  public:
-  // Builds the composition; places the particles when `place` is set (then
-  // sorts them spatially, sort_spatially).
-  static std::unique_ptr<Scene> build(const Scenario& sc, bool place = true);
+  // The scene of a composition (compose(scenario)), which it takes apart: its
+  // terms and domain, joined and tabulated (its integrator is left unused).
+  // Places the particles when `place` is set (then sorts them spatially,
+  // sort_spatially).
+  static std::unique_ptr<Scene> build(Composition c, bool place = true);
 
   Scene(Medium medium, std::unique_ptr<Domain> domain, std::unique_ptr<NormalProfile> profile,
         std::vector<std::unique_ptr<ContactTerm>> contact_terms,
