@@ -11,6 +11,13 @@ class FluidTorque final : public ParticleTerm {
   void add(const ParticleSample& p, double&, double&, double& torque) const override {
     torque += c_ * (p.fluid_rotation - p.omega);
   }
+  // The torque needs only the flow's rotation rate, the same everywhere: one
+  // loop over the particles.
+  void add_block(const State& s, std::size_t begin, std::size_t end, const Domain& flow,
+                 Forces& f) const override {
+    const double w_F = flow.fluid_rotation(), c = c_;
+    for (std::size_t i = begin; i < end; ++i) f.torque[i] += c * (w_F - s.omega[i]);
+  }
   double rotational_coefficient() const override { return c_; }
 
  private:

@@ -9,7 +9,6 @@
 #include "framework/api/error.hpp"
 #include "framework/api/numerics.hpp"
 #include "framework/api/registry.hpp"
-#include "framework/engine/profile.hpp"
 
 namespace coagulum {
 namespace {
@@ -32,13 +31,13 @@ class JkrShifted final : public ContactModel {
     build_table(std::sqrt(x_lim));
   }
 
-  void join(const NormalProfile& nc) override {
-    if (!nc.has_noncontact()) {
+  void join(const NoncontactCurve& nc) override {
+    if (nc.empty()) {
       c_.h_x = -c_.delta_lim;  // unshifted: delta = -h
     } else {
-      const Barrier b = nc.barrier(true);
+      const Barrier b = nc.barrier();
       const double hi = b.exists ? b.h : nc.range();
-      auto g = [&](double h) { return nc.noncontact_force(h) + c_.F_C; };
+      auto g = [&](double h) { return nc.force(h) + c_.F_C; };
       double root = 0;
       if (!largest_root_below(g, 1e-14, hi, 4000, root))
         throw Error(

@@ -155,3 +155,132 @@ TEST_CASE("compose: two compositions of one scenario make scenes with the same f
   CHECK((fa.fy == fb.fy).all());
   CHECK((fa.torque == fb.torque).all());
 }
+
+namespace {
+
+// A per-particle term with only add(): a force along the flow and a torque
+// against the spin, so that the default add_block shows what it samples.
+class FlowProbe final : public ParticleTerm {
+ public:
+  void add(const ParticleSample& p, double& fx, double& fy, double& torque) const override {
+    fx += 2 * p.ux - p.vx;
+    fy += 3 * p.uy - p.vy;
+    torque += p.fluid_rotation - 5 * p.omega;
+  }
+};
+
+// A non-contact curve given in closed form: F = -2 F_C exp(-h/l), which
+// reaches -F_C at h = l ln 2.
+class ExponentialCurve final : public NoncontactCurve {
+ public:
+  ExponentialCurve(double F_C, double l) : F_C_(F_C), l_(l) {}
+  bool empty() const override { return false; }
+  double force(double h) const override { return -2 * F_C_ * std::exp(-h / l_); }
+  double energy(double h) const override { return -2 * F_C_ * l_ * std::exp(-h / l_); }
+  double range() const override { return 30 * l_; }
+  Barrier barrier() const override { return {}; }
+
+ private:
+  double F_C_, l_;
+};
+
+class EmptyCurve final : public NoncontactCurve {
+ public:
+  bool empty() const override { return true; }
+  double force(double) const override { return 0; }
+  double energy(double) const override { return 0; }
+  double range() const override { return 0; }
+  Barrier barrier() const override { return {}; }
+};
+
+}  // namespace
+
+TEST_CASE("boundary: stokes_drag and fluid_torque evaluate the drag of a shear cell themselves") {
+  const Scenario sc = parse_scenario(drag_cell, "<drag>");
+  auto scene = Scene::build(compose(sc), true);
+  State& s = scene->state;
+  const std::size_t n = s.size();
+  REQUIRE(n > 10);
+  std::mt19937_64 rng(3);
+  std::uniform_real_distribution<double> u(-0.5, 0.5);
+  for (std::size_t i = 0; i < n; ++i) {
+    s.vx[i] += u(rng);
+    s.vy[i] += u(rng);
+    s.omega[i] += 1e6 * u(rng);
+  }
+  Forces f;
+  scene->compute(s, nullptr, f, nullptr);
+  // The closed forms (eqs 5, 6): F = 6 pi eta_F R_p (u - v) with
+  // u = (G (y - R_p), 0), M = pi eta_F (2 R_p)^3 (-G/2 - w).
+  const double R = sc.medium.R_p, eta = sc.medium.eta_F, G = sc.domain["G"];
+  const double pi = std::acos(-1.0);
+  const double cv = 6 * pi * eta * R, cw = pi * eta * 8 * R * R * R;
+  for (std::size_t i = 0; i < n; ++i) {
+    CAPTURE(i);
+    CHECK(f.fx[i] == doctest::Approx(cv * (G * (s.y[i] - R) - s.vx[i])).epsilon(1e-12));
+    CHECK(f.fy[i] == doctest::Approx(-cv * s.vy[i]).epsilon(1e-12));
+    CHECK(f.torque[i] == doctest::Approx(cw * (-0.5 * G - s.omega[i])).epsilon(1e-12));
+  }
+  // What the scene computes is exactly the terms' own loops over the particles.
+  Forces g;
+  g.reset(n);
+  for (const auto& t : scene->particle_terms()) t->add_block(s, 0, n, scene->domain(), g);
+  CHECK((f.fx == g.fx).all());
+  CHECK((f.fy == g.fy).all());
+  CHECK((f.torque == g.torque).all());
+  // And within round-off what their add() gives.
+  const Domain& d = scene->domain();
+  for (std::size_t i = 0; i < n; ++i) {
+    ParticleSample p{s.vx[i], s.vy[i], s.omega[i], 0, 0, d.fluid_rotation()};
+    d.fluid_velocity(s.x[i], s.y[i], p.ux, p.uy);
+    double fx = 0, fy = 0, m = 0;
+    for (const auto& t : scene->particle_terms()) t->add(p, fx, fy, m);
+    CHECK(f.fx[i] == doctest::Approx(fx).epsilon(1e-12));
+    CHECK(f.fy[i] == fy);
+    CHECK(f.torque[i] == m);
+  }
+  // Treating the drag exactly, the integrator takes both terms over.
+  scene->set_exact_drag(true);
+  scene->compute(s, nullptr, f, nullptr);
+  CHECK((f.fx == 0).all());
+  CHECK((f.fy == 0).all());
+  CHECK((f.torque == 0).all());
+}
+
+TEST_CASE("boundary: a particle term's default block samples the flow at each particle") {
+  const Scenario sc = parse_scenario(drag_cell, "<drag>");
+  auto scene = Scene::build(compose(sc), true);
+  const State& s = scene->state;
+  const Domain& d = scene->domain();
+  const std::size_t n = s.size(), lo = n / 3, hi = 2 * n / 3;
+  Forces f;
+  f.reset(n);
+  FlowProbe().add_block(s, lo, hi, d, f);
+  for (std::size_t i = 0; i < n; ++i) {
+    CAPTURE(i);
+    if (i < lo || i >= hi) {
+      CHECK(f.fx[i] == 0);
+      CHECK(f.torque[i] == 0);
+      continue;
+    }
+    double ux, uy;
+    d.fluid_velocity(s.x[i], s.y[i], ux, uy);
+    CHECK(f.fx[i] == 2 * ux - s.vx[i]);
+    CHECK(f.fy[i] == 3 * uy - s.vy[i]);
+    CHECK(f.torque[i] == d.fluid_rotation() - 5 * s.omega[i]);
+  }
+}
+
+TEST_CASE("boundary: the contact model joins the non-contact curve it is given") {
+  const Medium m = default_medium();
+  auto jkr = Registry::global().make<ContactModel>("jkr_shifted", {}, m);
+  // Unshifted against an empty curve: delta = -h, so h_x = -delta(x_lim).
+  jkr->join(EmptyCurve());
+  const ContactConstants c = jkr->constants();
+  CHECK(c.h_x == -c.delta_lim);
+  // Joined where the curve first reaches -F_C.
+  const double l = 1e-9;
+  jkr->join(ExponentialCurve(c.F_C, l));
+  CHECK(jkr->constants().h_x == doctest::Approx(l * std::log(2.0)).epsilon(1e-12));
+  CHECK(jkr->constants().h_primary_min < jkr->constants().h_x);
+}

@@ -131,8 +131,7 @@ TEST_CASE(
 TEST_CASE(
     "a bonded pair in rigid rotation has v_s = v_L = 0 and so no tangential force and no couple") {
   const ref::Material mat;
-  for (const TermSet& comp :
-       {compositions[5], compositions[6], compositions[7], compositions[8]}) {
+  for (const TermSet& comp : {compositions[5], compositions[6], compositions[7], compositions[8]}) {
     CAPTURE(comp.name);
     auto scene = ref::free_scene(comp.interactions);
     const double h_x = scene->profile().h_x();

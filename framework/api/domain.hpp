@@ -38,7 +38,8 @@ class Domain {
   virtual double fluid_rotation() const { return 0; }
   virtual double shear_rate() const { return 0; }  // G, 0 when quiescent
   // True when the flow is u = (G y + u0, 0) everywhere (G = shear_rate()):
-  // the framework then evaluates linear drag in one fused loop.
+  // a particle term may then evaluate its drag in one loop over the particles
+  // (ParticleTerm::add_block).
   virtual bool linear_shear_flow(double& u0) const {
     u0 = 0;
     return false;

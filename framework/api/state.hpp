@@ -21,4 +21,15 @@ struct State {
   }
 };
 
+// Forces and torques on every particle (N, N m).
+struct Forces {
+  Eigen::ArrayXd fx, fy, torque;
+  void reset(std::size_t n) {
+    const auto m = static_cast<Eigen::Index>(n);
+    fx.setZero(m);
+    fy.setZero(m);
+    torque.setZero(m);
+  }
+};
+
 }  // namespace coagulum

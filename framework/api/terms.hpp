@@ -6,14 +6,15 @@
 // Sign conventions: h is the surface-surface separation (h < 0: overlap);
 // a normal force F > 0 is repulsive. In a pair (i, j), n is the unit vector from
 // i to j and t = (-n_y, n_x).
+#include <cstddef>
 #include <memory>
 #include <string>
 
+#include "framework/api/domain.hpp"
 #include "framework/api/medium.hpp"
+#include "framework/api/state.hpp"
 
 namespace coagulum {
-
-class NormalProfile;
 
 // A non-contact normal pair potential (vdw, edl): analytic, raw (unshifted)
 // energy and force. The framework force-shifts each term to zero at h_cut().
@@ -45,13 +46,32 @@ struct ContactConstants {
   double h_primary_min = 0;  // where the joined force is zero on the contact branch
 };
 
+// Where the non-contact profile peaks for h > 0 (the DLVO barrier).
+struct Barrier {
+  bool exists = false;  // an interior maximum with U > 0
+  double h = 0;         // m
+  double U = 0;         // J
+};
+
+// The scene's non-contact normal profile as the contact model sees it: the sum
+// of the non-contact terms, each force-shifted to zero at its cutoff.
+class NoncontactCurve {
+ public:
+  virtual ~NoncontactCurve() = default;
+  virtual bool empty() const = 0;             // the scene has no non-contact term
+  virtual double force(double h) const = 0;   // N, > 0 repulsive
+  virtual double energy(double h) const = 0;  // J
+  virtual double range() const = 0;           // the largest cutoff, m
+  virtual Barrier barrier() const = 0;        // the peak for h > 0, when there is one
+};
+
 // The contact model: the JKR branch joined to the non-contact profile (§3.4).
 class ContactModel {
  public:
   virtual ~ContactModel() = default;
   // Called once by the framework with the scene's non-contact profile, which may
-  // hold no terms (then JKR is unshifted).
-  virtual void join(const NormalProfile& noncontact) = 0;
+  // be empty (then JKR is unshifted).
+  virtual void join(const NoncontactCurve& noncontact) = 0;
   virtual const ContactConstants& constants() const = 0;
   virtual ContactGeom geometry(double h) const = 0;  // for h < h_x
   // Energy on the contact branch relative to its value at h_x: U(h) - U(h_x).
@@ -109,6 +129,13 @@ class ParticleTerm {
  public:
   virtual ~ParticleTerm() = default;
   virtual void add(const ParticleSample& p, double& fx, double& fy, double& torque) const = 0;
+  // The term on the particles [begin, end) of s in the flow of `flow`, added
+  // to f: what the framework calls. The default samples the flow at each
+  // particle (Domain::fluid_velocity, fluid_rotation) and calls add(); a term
+  // may evaluate the block in a loop of its own (stokes_drag does in a linear
+  // shear flow, Domain::linear_shear_flow), which must give what add() gives.
+  virtual void add_block(const State& s, std::size_t begin, std::size_t end, const Domain& flow,
+                         Forces& f) const;
   // The linear drag coefficients (N s m^-1 and N m s), for schemes that treat
   // the drag exactly.
   virtual double translational_coefficient() const { return 0; }

@@ -8,6 +8,26 @@
 
 namespace coagulum {
 
+namespace {
+
+// The non-contact part of a profile as the contact model sees it when it joins
+// it (ContactModel::join).
+class Noncontact final : public NoncontactCurve {
+ public:
+  explicit Noncontact(const NormalProfile& p) : p_(p) {}
+  bool empty() const override { return !p_.has_noncontact(); }
+  double force(double h) const override { return p_.noncontact_force(h); }
+  double energy(double h) const override { return p_.noncontact_energy(h); }
+  // Before the join the profile's range is that of its non-contact terms.
+  double range() const override { return p_.range(); }
+  Barrier barrier() const override { return p_.barrier(true); }
+
+ private:
+  const NormalProfile& p_;
+};
+
+}  // namespace
+
 NormalProfile::NormalProfile(std::vector<std::unique_ptr<NormalTerm>> terms,
                              std::unique_ptr<ContactModel> contact)
     : terms_(std::move(terms)), contact_(std::move(contact)) {
@@ -17,7 +37,7 @@ NormalProfile::NormalProfile(std::vector<std::unique_ptr<NormalTerm>> terms,
     range_ = std::max(range_, t->h_cut());
   }
   if (contact_) {
-    contact_->join(*this);
+    contact_->join(Noncontact(*this));
     U_at_h_x_ = noncontact_energy(contact_->constants().h_x);
     range_ = std::max(range_, contact_->constants().h_x);
   }

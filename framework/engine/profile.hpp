@@ -10,13 +10,6 @@
 
 namespace coagulum {
 
-// Where the non-contact profile peaks for h > 0 (the DLVO barrier).
-struct Barrier {
-  bool exists = false;  // an interior maximum with U > 0
-  double h = 0;         // m
-  double U = 0;         // J
-};
-
 // The particle-particle normal interaction of a scene: the sum of its
 // non-contact terms, each force-shifted to zero at its own cutoff, joined below
 // h_x to the contact model's branch when the scene has one (MODEL.md §3.4).

@@ -124,21 +124,10 @@ Scene::LinearDrag Scene::linear_drag() const {
 void Scene::set_exact_drag(bool on) {
   exact_drag_ = on;
   force_particle_terms_.clear();
-  fused_cv_ = fused_cw_ = 0;
-  double u0 = 0;
-  const bool linear_flow = domain_->linear_shear_flow(u0);
-  flow_G_ = domain_->shear_rate();
-  flow_u0_ = u0;
   for (const auto& t : particle_terms_) {
-    const double cv = t->translational_coefficient(), cw = t->rotational_coefficient();
-    const bool linear = cv != 0 || cw != 0;
+    const bool linear = t->translational_coefficient() != 0 || t->rotational_coefficient() != 0;
     if (on && linear) continue;  // the integrator's
-    if (linear && linear_flow) {
-      fused_cv_ += cv;
-      fused_cw_ += cw;
-    } else {
-      force_particle_terms_.push_back(t.get());
-    }
+    force_particle_terms_.push_back(t.get());
   }
 }
 
@@ -192,19 +181,7 @@ PairKinematics kinematics(const State& s, std::size_t i, std::size_t j, double n
 }  // namespace
 
 void Scene::particle_forces(const State& s, std::size_t begin, std::size_t end, Forces& f) const {
-  const double w_F = domain_->fluid_rotation();
-  if (fused_cv_ != 0 || fused_cw_ != 0)
-    for (std::size_t i = begin; i < end; ++i) {
-      f.fx[i] += fused_cv_ * (flow_G_ * s.y[i] + flow_u0_ - s.vx[i]);
-      f.fy[i] -= fused_cv_ * s.vy[i];
-      f.torque[i] += fused_cw_ * (w_F - s.omega[i]);
-    }
-  if (!force_particle_terms_.empty())
-    for (std::size_t i = begin; i < end; ++i) {
-      ParticleSample p{s.vx[i], s.vy[i], s.omega[i], 0, 0, w_F};
-      domain_->fluid_velocity(s.x[i], s.y[i], p.ux, p.uy);
-      for (const ParticleTerm* t : force_particle_terms_) t->add(p, f.fx[i], f.fy[i], f.torque[i]);
-    }
+  for (const ParticleTerm* t : force_particle_terms_) t->add_block(s, begin, end, *domain_, f);
   for (const auto& term : wall_terms_) {
     const double range = term->range();
     for (const Wall& w : walls_)

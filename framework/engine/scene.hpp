@@ -14,17 +14,6 @@
 
 namespace coagulum {
 
-// Forces and torques on every particle (N, N m).
-struct Forces {
-  Eigen::ArrayXd fx, fy, torque;
-  void reset(std::size_t n) {
-    const auto m = static_cast<Eigen::Index>(n);
-    fx.setZero(m);
-    fy.setZero(m);
-    torque.setZero(m);
-  }
-};
-
 // A pair in contact (h < h_x at the last accepted step) and where its history
 // lives in the history vector.
 struct Contact {
@@ -135,10 +124,9 @@ class Scene {
   std::vector<int> history_offsets_;  // per contact term
   std::vector<std::unique_ptr<WallTerm>> wall_terms_;
   std::vector<std::unique_ptr<ParticleTerm>> particle_terms_;
-  std::vector<const ParticleTerm*> force_particle_terms_;  // evaluated through add()
-  // The drag of the linear terms compute evaluates, fused into one loop in a
-  // linear shear flow u = (G y + u0, 0).
-  double fused_cv_ = 0, fused_cw_ = 0, flow_G_ = 0, flow_u0_ = 0;
+  // The particle terms compute evaluates (in exact-drag mode, those that
+  // report no drag coefficient), in the scenario's order.
+  std::vector<const ParticleTerm*> force_particle_terms_;
   bool exact_drag_ = false;
   // Pair-loop constants, fixed at set-up.
   const ContactModel* cm_ = nullptr;
