@@ -174,7 +174,7 @@ void export_lammps_params(const std::string& path, const Scene& s, const Scenari
   var("skin", 0.2 * m.R_p, "m");
   var("range", range, "m, non-contact range");
   var("cutoff", 2 * m.R_p + std::max(range, std::isfinite(h_x) ? h_x : 0.0), "m, centre distance");
-  var("dt", sc.integrator.get("dt", 1e-10), "s");
+  var("dt", sc.integrator.has("dt") ? sc.integrator["dt"] : 1e-10, "s");
   if (const ContactModel* cm = s.profile().contact()) {
     const ContactConstants& c = cm->constants();
     var("FC", c.F_C, "N");
@@ -372,7 +372,7 @@ int main(int argc, char** argv) {
       auto wscene = Scene::build(compose(wsc));
       auto integ =
           Registry::global().make<Integrator>(wsc.integrator_kind, wsc.integrator, wsc.medium);
-      const double dt = wsc.integrator.get("dt", 1e-10);
+      const double dt = wsc.integrator.has("dt") ? wsc.integrator["dt"] : 1e-10;
       const auto n = static_cast<double>(wscene->state.size());
       const long long chunk = std::max<long long>(10, warm_steps > 0 ? warm_steps / 20 : 100);
       auto reached = [&] {
@@ -411,7 +411,7 @@ int main(int argc, char** argv) {
     j.integer("N", static_cast<long long>(n));
     j.integer("threads", max_threads());
     j.str("integrator", sc.integrator_kind);
-    j.num("dt", sc.integrator.get("dt", NAN));
+    j.num("dt", sc.integrator.has("dt") ? sc.integrator["dt"] : NAN);
     j.integer("warmup_steps", warm_done);
     j.num("warmup_s", warm_s);
     j.num("setup_s", seconds_since(t_setup));
@@ -426,7 +426,7 @@ int main(int argc, char** argv) {
     }
 
     auto integ = Registry::global().make<Integrator>(sc.integrator_kind, sc.integrator, sc.medium);
-    const double dt = sc.integrator.get("dt", 1e-10);
+    const double dt = sc.integrator.has("dt") ? sc.integrator["dt"] : 1e-10;
     const long long per = std::max<long long>(
         min_steps, steps > 0 ? steps : std::llround(particle_steps / static_cast<double>(n)));
     // The first call primes the integrator (one force evaluation): outside the timing.

@@ -33,13 +33,35 @@ Scenario load(const std::string& file, const std::vector<std::string>& sets) {
   return load_scenario(file, sets);
 }
 
+// A key's default as the listing shows it: the value, or "required", or
+// "optional" for a key that may be left out and then has none.
 std::string fmt_default(const ParamSpec& p) {
   if (p.default_value) return fmt::format("{:g}", *p.default_value);
   return p.optional ? "optional" : "required";
 }
+std::string fmt_default(const StringSpec& s) {
+  if (s.default_value) return *s.default_value;
+  return s.optional ? "optional" : "required";
+}
+
+// A key's meaning, with the key that may be given in its place.
+std::string meaning(const ParamSpec& p, bool markdown) {
+  if (p.alternative.empty()) return p.doc;
+  return markdown ? fmt::format("{}; or give `{}` instead, not both", p.doc, p.alternative)
+                  : fmt::format("{}; or give {} instead, not both", p.doc, p.alternative);
+}
+
+// The names a string key takes.
+std::string names(const StringSpec& s) {
+  if (s.allowed.empty()) return "any name";
+  std::string r;
+  for (const auto& n : s.allowed) r += (r.empty() ? "" : ", ") + n;
+  return r;
+}
 
 void print_plugins(bool markdown) {
   for (const PluginInfo* p : Registry::global().all()) {
+    const Schema& schema = p->schema;
     if (markdown) {
       fmt::print("## `{}`\n\n{} — *{}*, {}\n\n", p->name, p->doc, kind_name(p->kind), p->origin);
       if (!p->requires_plugins.empty()) {
@@ -47,14 +69,16 @@ void print_plugins(bool markdown) {
         for (const auto& q : p->requires_plugins) r += (r.empty() ? "`" : ", `") + q + "`";
         fmt::print("Needs {} in the same scene.\n\n", r);
       }
-      if (p->schema.params.empty()) {
+      if (schema.params.empty() && schema.strings.empty()) {
         fmt::print("No parameters.\n\n");
         continue;
       }
       fmt::print("| key | unit | default | range | meaning |\n| --- | --- | --- | --- | --- |\n");
-      for (const auto& s : p->schema.params)
+      for (const auto& s : schema.params)
         fmt::print("| `{}` | {} | {} | {} | {} |\n", s.name, s.unit, fmt_default(s), s.range_text(),
-                   s.doc);
+                   meaning(s, true));
+      for (const auto& s : schema.strings)
+        fmt::print("| `{}` | name | {} | {} | {} |\n", s.name, fmt_default(s), names(s), s.doc);
       fmt::print("\n");
     } else {
       fmt::print("{}  [{}; {}]\n  {}\n", p->name, kind_name(p->kind), p->origin, p->doc);
@@ -63,9 +87,12 @@ void print_plugins(bool markdown) {
         for (const auto& q : p->requires_plugins) r += (r.empty() ? "" : ", ") + q;
         fmt::print("  needs: {}\n", r);
       }
-      for (const auto& s : p->schema.params)
+      for (const auto& s : schema.params)
         fmt::print("    {:<12} {:<8} {:<10} {:<14} {}\n", s.name, s.unit, fmt_default(s),
-                   s.range_text(), s.doc);
+                   s.range_text(), meaning(s, false));
+      for (const auto& s : schema.strings)
+        fmt::print("    {:<12} {:<8} {:<10} {:<14} {}\n", s.name, "name", fmt_default(s), names(s),
+                   s.doc);
     }
   }
 }

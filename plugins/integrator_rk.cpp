@@ -142,17 +142,21 @@ Schema rk_schema() {
                    ranged("max_dt_omega", "-", 1.0, 0.0, rk4_stability,
                           "rk4 refuses dt omega above this (omega: the fastest oscillation met; "
                           "2.785 is the stability bound)")});
-  s.strings = {{"method", {"rk4", "dopri5"}}};
+  s.strings = {{"method",
+                {"rk4", "dopri5"},
+                "dopri5",
+                "rk4: the classical scheme at the fixed step dt; dopri5: adaptive Dormand-Prince "
+                "5(4) (ARKODE) with rtol, atol, dt_max, dt_min"}};
   return s;
 }
 
 const Registrar<Integrator> registrar{
     {"rk",
      "explicit Runge-Kutta: method rk4 (fixed step dt) or dopri5 (adaptive Dormand-Prince "
-     "5(4), ARKODE; default)",
+     "5(4), ARKODE)",
      rk_schema()},
     [](const Params& p, const Medium&) -> std::unique_ptr<Integrator> {
-      const std::string method = p.has_str("method") ? p.str("method") : "dopri5";
+      const std::string& method = p.str("method");
       if (method == "rk4") return std::make_unique<Rk4>(p);
       if (method == "dopri5") return std::make_unique<Dopri5>(p);
       throw Error("rk: method '" + method + "' is not one of: rk4, dopri5");

@@ -36,8 +36,8 @@ class Verlet final : public Integrator {
       : dt_(p["dt"]),
         m_(m.mass()),
         I_(m.inertia()),
-        exact_drag_(p.has_str("drag") && p.str("drag") == "exact"),
-        guard_("verlet", dt_, p.get("max_dt_omega", 1.0), 2.0, !exact_drag_) {}
+        exact_drag_(p.str("drag") == "exact"),
+        guard_("verlet", dt_, p["max_dt_omega"], 2.0, !exact_drag_) {}
 
   void advance_to(Scene& scene, double t_target) override {
     State& s = scene.state;
@@ -188,14 +188,16 @@ Schema verlet_schema() {
               ranged("max_dt_omega", "-", 1.0, 0.0, 2.0,
                      "refuse dt omega above this (omega: the fastest oscillation met; 2 is the "
                      "stability bound, and the energy error grows like (dt omega)^2)")};
-  s.strings = {{"drag", {"explicit", "exact"}}};
+  s.strings = {{"drag",
+                {"explicit", "exact"},
+                "explicit",
+                "the linear fluid drag: a force like any other (explicit), or integrated exactly "
+                "(exact), which lifts the 2 tau_rot limit on dt"}};
   return s;
 }
 
 const Registrar<Integrator> registrar{
-    {"verlet",
-     "velocity Verlet, fixed step; drag: explicit (default) or exact (the linear fluid drag "
-     "integrated exactly, which lifts the 2 tau_rot limit on dt)",
+    {"verlet", "velocity Verlet, fixed step; the linear fluid drag explicit or integrated exactly",
      verlet_schema()},
     [](const Params& p, const Medium& m) { return std::make_unique<Verlet>(p, m); }};
 

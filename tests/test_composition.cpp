@@ -1,8 +1,11 @@
 // How a scene is composed: the kind table (framework/api/kinds.hpp), the one
 // place that builds plug-ins (framework/config/compose.hpp) and the scene
-// built from its result.
+// built from its result; the plug-in boundary (the curve a contact model
+// joins, the particle terms' own loops); the schemas as the only source of
+// defaults.
 #include <doctest/doctest.h>
 #include <fmt/format.h>
+#include <yaml-cpp/yaml.h>
 
 #include <cmath>
 #include <iterator>
@@ -11,8 +14,10 @@
 #include <string>
 #include <vector>
 
+#include "framework/analysis/analysis.hpp"
 #include "framework/api/error.hpp"
 #include "framework/api/registry.hpp"
+#include "tests/cli.hpp"
 #include "tests/support.hpp"
 
 using namespace coagulum;
@@ -283,4 +288,173 @@ TEST_CASE("boundary: the contact model joins the non-contact curve it is given")
   jkr->join(ExponentialCurve(c.F_C, l));
   CHECK(jkr->constants().h_x == doctest::Approx(l * std::log(2.0)).epsilon(1e-12));
   CHECK(jkr->constants().h_primary_min < jkr->constants().h_x);
+}
+
+namespace {
+
+// Every schema the program declares: the fixed sections' and the plug-ins'.
+std::vector<std::pair<std::string, Schema>> all_schemas() {
+  std::vector<std::pair<std::string, Schema>> v = {{"material", Medium::material_schema()},
+                                                   {"fluid", Medium::fluid_schema()},
+                                                   {"run", run_schema()},
+                                                   {"analysis", analysis_schema()},
+                                                   {"numerics", numerics_schema()},
+                                                   {"integrator", integrator_section_schema()}};
+  for (const PluginInfo* p : Registry::global().all()) v.emplace_back(p->name, p->schema);
+  return v;
+}
+
+// The line of `coagulum plugins` that lists a key.
+std::string listed(const std::string& out, const std::string& key) {
+  const std::string start = "\n    " + key + " ";
+  const auto at = out.find(start);
+  if (at == std::string::npos) return "";
+  return out.substr(at + 1, out.find('\n', at + 1) - at - 1);
+}
+
+const std::string with_jkr =
+    "scenario: x\ndomain: {kind: free}\ninteractions:\n  vdw: {}\n  jkr_shifted: {}\n";
+
+}  // namespace
+
+TEST_CASE("defaults: every key is required or defaulted or optional - optional only without one") {
+  std::set<std::string> optional;
+  for (const auto& [where, schema] : all_schemas()) {
+    CAPTURE(where);
+    CHECK(schema.problem().empty());
+    for (const auto& p : schema.params) {
+      CAPTURE(p.name);
+      CHECK(int(p.required()) + int(p.default_value.has_value()) + int(p.optional) == 1);
+      if (p.optional) optional.insert(where + "." + p.name);
+    }
+    for (const auto& s : schema.strings) {
+      CAPTURE(s.name);
+      CHECK(int(s.required()) + int(s.default_value.has_value()) + int(s.optional) == 1);
+      if (s.optional) optional.insert(where + "." + s.name);
+    }
+  }
+  // h_bond falls back on the contact model's h_x, which no schema can know;
+  // restitution replaces alpha_f, which has the default.
+  CHECK(optional == std::set<std::string>{"analysis.h_bond", "normal_dissipation.restitution"});
+  // No built-in plug-in requires a key: each may be named with {}.
+  for (const PluginInfo* p : Registry::global().all()) {
+    if (p->origin != "built-in") continue;
+    CAPTURE(p->name);
+    for (const auto& s : p->schema.params) CHECK_FALSE(s.required());
+    for (const auto& s : p->schema.strings) CHECK_FALSE(s.required());
+  }
+}
+
+TEST_CASE("defaults: coagulum plugins shows every default - names included") {
+  const test::Cli r = test::cli("plugins");
+  REQUIRE(r.status == 0);
+  INFO(r.out);
+  const std::string alpha = listed(r.out, "alpha_f"), method = listed(r.out, "method"),
+                    drag = listed(r.out, "drag"), restitution = listed(r.out, "restitution");
+  CHECK(contains(alpha, " 0.34 "));
+  CHECK(contains(alpha, "restitution"));
+  CHECK(contains(method, " dopri5 "));
+  CHECK(contains(method, "rk4, dopri5"));
+  CHECK(contains(drag, " explicit "));
+  CHECK(contains(restitution, " optional "));
+  // restitution is the only built-in key without a default.
+  std::size_t optional = 0;
+  for (auto at = r.out.find(" optional "); at != std::string::npos;
+       at = r.out.find(" optional ", at + 1))
+    ++optional;
+  CHECK(optional == 1);
+  const test::Cli md = test::cli("plugins --markdown");
+  REQUIRE(md.status == 0);
+  CHECK(contains(md.out, "| `alpha_f` | - | 0.34 | [0, 1000] |"));
+  CHECK(contains(md.out, "| `method` | name | dopri5 | rk4, dopri5 |"));
+  CHECK(contains(md.out, "| `drag` | name | explicit | explicit, exact |"));
+}
+
+TEST_CASE("defaults: alpha_f or restitution - not both") {
+  const Scenario neither = parse_scenario(with_jkr + "  normal_dissipation: {}\n", "<t>");
+  CHECK(neither.interaction("normal_dissipation")["alpha_f"] == 0.34);
+  CHECK_FALSE(neither.interaction("normal_dissipation").has("restitution"));
+  // The default is not written into the resolved scenario, which so still
+  // takes a restitution.
+  const YAML::Node resolved = YAML::Load(neither.resolved_yaml);
+  CHECK_FALSE(resolved["interactions"]["normal_dissipation"]["alpha_f"]);
+  CHECK_NOTHROW(parse_scenario(neither.resolved_yaml, "<resolved>",
+                               {"interactions.normal_dissipation.restitution=0.5"}));
+  const Scenario rest =
+      parse_scenario(with_jkr + "  normal_dissipation: {restitution: 0.5}\n", "<t>");
+  CHECK_FALSE(rest.interaction("normal_dissipation").has("alpha_f"));
+  CHECK(rest.interaction("normal_dissipation")["restitution"] == 0.5);
+  // Both: refused at the plug-in's line, from the file or from --set.
+  auto error_of = [](const std::string& text, const std::vector<std::string>& sets) {
+    try {
+      parse_scenario(text, "<t>", sets);
+    } catch (const Error& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  CHECK(
+      contains(error_of(with_jkr + "  normal_dissipation: {alpha_f: 0.3, restitution: 0.5}\n", {}),
+               "<t>:6:3: interactions.normal_dissipation: give alpha_f or restitution, not both"));
+  CHECK(contains(error_of(with_jkr + "  normal_dissipation: {alpha_f: 0.3}\n",
+                          {"interactions.normal_dissipation.restitution=0.5"}),
+                 "interactions.normal_dissipation: give alpha_f or restitution, not both"));
+}
+
+TEST_CASE("defaults: a schema that contradicts itself is refused when it registers") {
+  auto with = [](ParamSpec p) {
+    Schema s;
+    s.params = {p};
+    return s;
+  };
+  ParamSpec a = ranged("a", "-", 1.0, 0, 2, "doc");
+  a.alternative = "b";
+  CHECK(contains(with(a).problem(), "'b'"));
+  ParamSpec o = optional_ranged("o", "-", 0, 1, "doc");
+  o.default_value = 0.5;
+  CHECK(contains(with(o).problem(), "optional and has a default"));
+  CHECK(contains(with(ranged("r", "-", 3.0, 0, 2, "doc")).problem(), "outside [0, 2]"));
+  Schema names;
+  names.strings = {{"m", {"x", "y"}, "z", "doc"}};
+  CHECK(contains(names.problem(), "'z'"));
+  Schema twice;
+  twice.params = {positive("k", "-", 1.0, "doc")};
+  twice.strings = {{"k", {}, "x", "doc"}};
+  CHECK(contains(twice.problem(), "declared twice"));
+  CHECK_THROWS_WITH_AS(
+      Registry::global().add<NormalTerm>(
+          PluginInfo{"inconsistent_schema_term", "doc", with(a)},
+          [](const Params&, const Medium&) -> std::unique_ptr<NormalTerm> { return nullptr; }),
+      doctest::Contains("inconsistent schema"), Error);
+  CHECK(Registry::global().find("inconsistent_schema_term") == nullptr);
+}
+
+TEST_CASE("defaults: names take their defaults from the schema - the scenario's integrator too") {
+  const std::string text = "scenario: x\ndomain: {kind: free}\ninteractions: {}\n";
+  const Scenario sc = parse_scenario(text, "<t>");
+  CHECK(sc.integrator_kind == *integrator_section_schema().find_string("kind")->default_value);
+  CHECK(sc.integrator_kind == "verlet");
+  CHECK(sc.integrator.str("drag") == "explicit");
+  CHECK(sc.integrator["max_dt_omega"] == 1.0);
+  const Scenario rk = parse_scenario(text, "<t>", {"integrator.kind=rk"});
+  CHECK(rk.integrator.str("method") == "dopri5");
+  // As before, a name the file leaves out is not written into the resolved
+  // scenario.
+  CHECK_FALSE(YAML::Load(rk.resolved_yaml)["integrator"]["method"]);
+  CHECK(Params::defaults(Registry::global().find("rk")->schema).str("method") == "dopri5");
+}
+
+TEST_CASE("defaults: the kinetic analysis takes its parameters from the analysis schema") {
+  const Params d = Params::defaults(analysis_schema());
+  const KineticsParams k;
+  CHECK(k.lag_fraction == d["lag_fraction"]);
+  CHECK(k.growth_lo == d["growth_lo"]);
+  CHECK(k.growth_hi == d["growth_hi"]);
+  CHECK(k.smooth_window == d["smooth_window"]);
+  CHECK(k.plateau_slope_fraction == d["plateau_slope_fraction"]);
+  const Scenario sc = parse_scenario(
+      "scenario: x\ndomain: {kind: free}\ninteractions: {}\nanalysis: {growth_hi: 0.7}\n", "<t>");
+  const KineticsParams g(sc.analysis);
+  CHECK(g.growth_hi == 0.7);
+  CHECK(g.growth_lo == d["growth_lo"]);
 }

@@ -6,6 +6,8 @@
 #include <string>
 #include <vector>
 
+#include "framework/api/params.hpp"
+
 namespace coagulum {
 
 // When two particles are bonded: surface gap h < h_bond (default: the scene's
@@ -40,16 +42,23 @@ struct SeriesPoint {
   ClusterStats s;
 };
 
-// Parameters of the kinetic analysis (the `analysis` section of a scenario).
+// Parameters of the kinetic analysis: the `analysis` section of a scenario,
+// whose schema (analysis_schema(), framework/config/scenario.hpp) is the only
+// place that holds their defaults.
 struct KineticsParams {
-  double lag_fraction = 0.05;  // lag line: samples before n_p first reaches this x max(n_p)
-  double growth_lo = 0.2;      // growth line: samples with growth_lo <= n_p/max <= growth_hi
-  double growth_hi = 0.8;
-  double smooth_window = 0;  // s; width of the smoother for d n_p2/dt (0: automatic)
+  // The schema's defaults.
+  KineticsParams();
+  // From a validated `analysis` section (its defaults filled in).
+  explicit KineticsParams(const Params& analysis);
+
+  double lag_fraction;  // lag line: samples before n_p first reaches this x max(n_p)
+  double growth_lo;     // growth line: samples with growth_lo <= n_p/max <= growth_hi
+  double growth_hi;
+  double smooth_window;  // s; width of the smoother for d n_p2/dt (0: automatic)
   // t_c counts as reached only when n_p has levelled off: over a final stretch
   // of the run as long as the growth window, after it, the least-squares slope
   // of n_p is at most this fraction of the growth line's slope.
-  double plateau_slope_fraction = 0.1;
+  double plateau_slope_fraction;
 };
 
 // The run's physical constants the kinetics need.

@@ -2,7 +2,9 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstddef>
 
 #include "framework/api/error.hpp"
 
@@ -28,6 +30,47 @@ const ParamSpec* Schema::find(const std::string& name) const {
   for (const auto& p : params)
     if (p.name == name) return &p;
   return nullptr;
+}
+
+const StringSpec* Schema::find_string(const std::string& name) const {
+  for (const auto& s : strings)
+    if (s.name == name) return &s;
+  return nullptr;
+}
+
+std::string Schema::problem() const {
+  std::vector<std::string> names;
+  for (const auto& p : params) names.push_back(p.name);
+  for (const auto& s : strings) names.push_back(s.name);
+  for (std::size_t k = 0; k < names.size(); ++k)
+    if (std::find(names.begin(), names.begin() + static_cast<std::ptrdiff_t>(k), names[k]) !=
+        names.begin() + static_cast<std::ptrdiff_t>(k))
+      return fmt::format("key '{}' is declared twice", names[k]);
+  for (const auto& p : params) {
+    if (p.optional && p.default_value)
+      return fmt::format("key '{}' is optional and has a default", p.name);
+    if (p.default_value && !p.in_range(*p.default_value))
+      return fmt::format("the default {:g} of key '{}' is outside {}", *p.default_value, p.name,
+                         p.range_text());
+    if (!p.alternative.empty()) {
+      const ParamSpec* a = find(p.alternative);
+      if (!a || a == &p)
+        return fmt::format("key '{}' names '{}' as its alternative, which is no other number key",
+                           p.name, p.alternative);
+      if (a->required())
+        return fmt::format("key '{}' has the required key '{}' as its alternative", p.name,
+                           p.alternative);
+    }
+  }
+  for (const auto& s : strings) {
+    if (s.optional && s.default_value)
+      return fmt::format("key '{}' is optional and has a default", s.name);
+    if (s.default_value && !s.allowed.empty() &&
+        std::find(s.allowed.begin(), s.allowed.end(), *s.default_value) == s.allowed.end())
+      return fmt::format("the default '{}' of key '{}' is not one of its names", *s.default_value,
+                         s.name);
+  }
+  return {};
 }
 
 ParamSpec positive(std::string name, std::string unit, std::optional<double> def, std::string doc) {
@@ -65,11 +108,6 @@ double Params::operator[](const std::string& name) const {
   return it->second;
 }
 
-double Params::get(const std::string& name, double fallback) const {
-  auto it = values_.find(name);
-  return it == values_.end() ? fallback : it->second;
-}
-
 const std::string& Params::str(const std::string& name) const {
   auto it = strings_.find(name);
   if (it == strings_.end()) throw Error(fmt::format("internal: string '{}' was not set", name));
@@ -80,6 +118,8 @@ Params Params::defaults(const Schema& schema) {
   Params p;
   for (const auto& s : schema.params)
     if (s.default_value) p.set(s.name, *s.default_value);
+  for (const auto& s : schema.strings)
+    if (s.default_value) p.set_str(s.name, *s.default_value);
   return p;
 }
 

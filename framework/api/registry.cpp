@@ -47,6 +47,9 @@ Registry& Registry::global() {
 }
 
 void Registry::insert(PluginInfo info, std::any factory) {
+  if (const std::string why = info.schema.problem(); !why.empty())
+    throw Error(fmt::format("plug-in '{}' from {} declares an inconsistent schema: {}", info.name,
+                            origin_, why));
   auto it = entries_.find(info.name);
   if (it != entries_.end())
     throw Error(fmt::format("plug-in name '{}' from {} is already registered (by {})", info.name,

@@ -145,12 +145,7 @@ AnalysisSetup analysis_setup(const Scenario& sc, const Scene& scene, std::size_t
   if (sc.analysis.has("h_bond")) h_bond = sc.analysis["h_bond"];
   if (h_bond_override) h_bond = *h_bond_override;
   a.bonds = {sc.medium.R_p, h_bond, d.periodic_x(), d.Lx()};
-  a.params.lag_fraction = sc.analysis.get("lag_fraction", a.params.lag_fraction);
-  a.params.growth_lo = sc.analysis.get("growth_lo", a.params.growth_lo);
-  a.params.growth_hi = sc.analysis.get("growth_hi", a.params.growth_hi);
-  a.params.smooth_window = sc.analysis.get("smooth_window", a.params.smooth_window);
-  a.params.plateau_slope_fraction =
-      sc.analysis.get("plateau_slope_fraction", a.params.plateau_slope_fraction);
+  a.params = KineticsParams(sc.analysis);
   a.inputs = {n, d.area(), sc.medium.R_p, sc.medium.eta_F, d.shear_rate(), sc.medium.kT()};
   if (!(d.area() > 0))
     a.why_not = fmt::format(
@@ -698,8 +693,8 @@ RunResult run_in(const Scenario& sc, const RunOptions& opt) {
       Registry::global().make<Integrator>(sc.integrator_kind, sc.integrator, sc.medium);
   const std::string scenario_yaml = sc.resolved_yaml;
   const std::size_t n_samples = sample_count(sc);
-  const auto checkpoint_every = static_cast<std::size_t>(sc.run.get("checkpoint_every", 100));
-  const auto trajectory_every = static_cast<std::size_t>(sc.run.get("trajectory_every", 1));
+  const auto checkpoint_every = static_cast<std::size_t>(sc.run["checkpoint_every"]);
+  const auto trajectory_every = static_cast<std::size_t>(sc.run["trajectory_every"]);
   const int threads = thread_count();
 
   std::vector<SeriesPoint> series;

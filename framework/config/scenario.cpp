@@ -72,6 +72,16 @@ Schema analysis_schema() {
   return s;
 }
 
+Schema integrator_section_schema() {
+  Schema s;
+  s.strings = {{"kind",
+                {},
+                "verlet",
+                "the integrator plug-in, whose own keys follow; the whole section may be left "
+                "out"}};
+  return s;
+}
+
 Schema numerics_schema() {
   Schema s;
   ParamSpec table = ranged("pair_table", "intervals", 256, 0, 65536,
@@ -160,8 +170,11 @@ class Validator {
   }
 
   // Checks a mapping against a schema; fills defaults; records the resolved values.
+  // `at` is where to report what concerns the section as a whole (keys that
+  // exclude each other); by default the section itself.
   Params section(const YAML::Node& node, const std::string& path, const Schema& schema,
-                 YAML::Node resolved, const std::set<std::string>& skip = {}) {
+                 YAML::Node resolved, const std::set<std::string>& skip = {},
+                 const YAML::Node& at = YAML::Node()) {
     Params out;
     if (node.IsDefined() && !node.IsNull() && !node.IsMap()) {
       error(node, path, fmt::format("expected a mapping of keys, got {}", node_type(node)));
@@ -200,13 +213,13 @@ class Validator {
           }
           out.set(key, x);
           resolved[key] = x;
-        } else if (auto it = schema.strings.find(key); it != schema.strings.end()) {
+        } else if (const StringSpec* str = schema.find_string(key)) {
           if (!v.IsScalar()) {
             error(v.IsNull() ? kv.first : v, kpath,
                   fmt::format("expected a name, got {}", node_type(v)));
             continue;
           }
-          const auto& allowed = it->second;
+          const auto& allowed = str->allowed;
           if (!allowed.empty() &&
               std::find(allowed.begin(), allowed.end(), v.Scalar()) == allowed.end()) {
             error(v, kpath, fmt::format("'{}' is not one of: {}", v.Scalar(), join(allowed)));
@@ -217,7 +230,7 @@ class Validator {
         } else {
           std::vector<std::string> known;
           for (const auto& p : schema.params) known.push_back(p.name);
-          for (const auto& [k, _] : schema.strings) known.push_back(k);
+          for (const auto& k : schema.strings) known.push_back(k.name);
           for (const auto& k : skip) known.push_back(k);
           error(
               kv.first, kpath,
@@ -225,15 +238,31 @@ class Validator {
                           known.empty() ? std::string("no keys here") : "one of: " + join(known)));
         }
       }
+    for (const auto& p : schema.params)
+      if (!p.alternative.empty() && seen.count(p.name) && seen.count(p.alternative))
+        error(at.IsDefined() ? at : node, path,
+              fmt::format("give {} or {}, not both", p.name, p.alternative));
     for (const auto& p : schema.params) {
       if (seen.count(p.name)) continue;
+      if (!p.alternative.empty() && seen.count(p.alternative)) continue;  // given in its place
       if (p.required())
         error(node, path + "." + p.name,
               fmt::format("missing required key '{}' ({}, {})", p.name, p.unit, p.doc));
       else if (p.default_value) {
         out.set(p.name, *p.default_value);
-        resolved[p.name] = *p.default_value;
+        if (p.alternative.empty()) resolved[p.name] = *p.default_value;
       }
+    }
+    // A name's default is filled in but not written into the resolved
+    // scenario, which records the names the file gives (as it always has, so
+    // that earlier runs' scenarios compare equal on --resume).
+    for (const auto& p : schema.strings) {
+      if (seen.count(p.name)) continue;
+      if (p.required())
+        error(node, path + "." + p.name,
+              fmt::format("missing required key '{}' ({})", p.name, p.doc));
+      else if (p.default_value)
+        out.set_str(p.name, *p.default_value);
     }
     return out;
   }
@@ -586,8 +615,8 @@ Scenario parse_scenario(const std::string& text, const std::string& source,
         if (kind_info(info->kind).count == KindCount::one && ++taken[info->kind] > 1)
           v.error(kv.first, path, fmt::format("a scene takes one {}", kind_info(info->kind).noun));
         res["interactions"][name] = YAML::Node(YAML::NodeType::Map);
-        sc.interactions.emplace_back(
-            name, v.section(kv.second, path, info->schema, res["interactions"][name]));
+        sc.interactions.emplace_back(name, v.section(kv.second, path, info->schema,
+                                                     res["interactions"][name], {}, kv.first));
         interaction_keys.push_back(kv.first);
       }
     for (std::size_t k = 0; k < sc.interactions.size(); ++k) {
@@ -600,9 +629,10 @@ Scenario parse_scenario(const std::string& text, const std::string& source,
   }
 
   if (const YAML::Node it = root["integrator"]; !it.IsDefined()) {
-    sc.integrator_kind = "verlet";
-    sc.integrator = Params::defaults(Registry::global().find("verlet")->schema);
-    res["integrator"]["kind"] = "verlet";
+    const std::string kind = *integrator_section_schema().find_string("kind")->default_value;
+    sc.integrator_kind = kind;
+    sc.integrator = Params::defaults(Registry::global().find(kind)->schema);
+    res["integrator"]["kind"] = kind;
     for (const auto& [k, x] : sc.integrator.values()) res["integrator"][k] = x;
   } else if (const PluginInfo* info =
                  v.kind(it, place(root, "integrator"), "integrator", PluginKind::integrator)) {

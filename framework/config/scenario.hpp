@@ -59,5 +59,8 @@ const char* builtin_scenario_text();
 Schema run_schema();
 Schema analysis_schema();
 Schema numerics_schema();
+// The `integrator` section's own key, `kind` (the integrator plug-in's keys
+// follow it), with the integrator a scenario that leaves the section out runs.
+Schema integrator_section_schema();
 
 }  // namespace coagulum
