@@ -4,7 +4,9 @@
 // (the kind of an API base class), kind_name, where a scenario names a
 // plug-in of the kind, and the storage and dispatch of a Composition
 // (framework/config/compose.hpp). A new kind is a new row here plus its API
-// base class.
+// base class (and, for a kind the scenario names in a section of its own
+// rather than under `interactions`, the parsing of that section); what the
+// engine does with its plug-ins is then the only other code to write.
 //
 // X(Base, kind, name, noun, section, count, slot):
 //   Base     the API base class a plug-in of the kind derives from
