@@ -41,25 +41,15 @@ std::vector<std::string> plugin_dirs_from_environment() {
   return dirs;
 }
 
-const char* kind_name(PluginKind k) {
-  switch (k) {
-    case PluginKind::normal: return "pair (non-contact normal)";
-    case PluginKind::contact: return "pair (contact model)";
-    case PluginKind::contact_term: return "pair (contact sub-model)";
-    case PluginKind::wall: return "wall";
-    case PluginKind::particle: return "particle (fluid)";
-    case PluginKind::domain: return "domain";
-    case PluginKind::integrator: return "integrator";
-  }
-  return "?";
-}
-
 Registry& Registry::global() {
   static Registry r;
   return r;
 }
 
 void Registry::insert(PluginInfo info, std::any factory) {
+  if (const std::string why = info.schema.problem(); !why.empty())
+    throw Error(fmt::format("plug-in '{}' from {} declares an inconsistent schema: {}", info.name,
+                            origin_, why));
   auto it = entries_.find(info.name);
   if (it != entries_.end())
     throw Error(fmt::format("plug-in name '{}' from {} is already registered (by {})", info.name,

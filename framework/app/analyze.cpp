@@ -23,12 +23,7 @@ AnalysisSetup analysis_setup(const Scenario& sc, const Scene& scene, std::size_t
   if (sc.analysis.has("h_bond")) h_bond = sc.analysis["h_bond"];
   if (h_bond_override) h_bond = *h_bond_override;
   a.bonds = {sc.medium.R_p, h_bond, d.periodic_x(), d.Lx()};
-  a.params.lag_fraction = sc.analysis.get("lag_fraction", a.params.lag_fraction);
-  a.params.growth_lo = sc.analysis.get("growth_lo", a.params.growth_lo);
-  a.params.growth_hi = sc.analysis.get("growth_hi", a.params.growth_hi);
-  a.params.smooth_window = sc.analysis.get("smooth_window", a.params.smooth_window);
-  a.params.plateau_slope_fraction =
-      sc.analysis.get("plateau_slope_fraction", a.params.plateau_slope_fraction);
+  a.params = KineticsParams(sc.analysis);
   a.inputs = {n, d.area(), sc.medium.R_p, sc.medium.eta_F, d.shear_rate(), sc.medium.kT()};
   if (!(d.area() > 0))
     a.why_not = fmt::format(
@@ -90,7 +85,7 @@ void add_kinetics(SummaryBuilder& b, const AnalysisSetup& a,
 Summary analyze_trajectory(const std::string& path, std::optional<double> h_bond) {
   TrajectoryReader in(path);
   const Scenario sc = parse_scenario(in.scenario_yaml(), path + ":/parameters/scenario_yaml");
-  auto scene = Scene::build(sc, false);
+  auto scene = Scene::build(compose(sc), false);
   const AnalysisSetup a = analysis_setup(sc, *scene, in.particles(), h_bond);
   const auto times = in.frame_times();
   std::vector<SeriesPoint> series;

@@ -99,7 +99,7 @@ Checkpoint resume_checkpoint(const Scenario& sc, const std::filesystem::path& ck
         "--resume: the scenario stored in {} differs from the one in {}, at {}: they are not of "
         "the same run; --overwrite starts the run afresh",
         traj_path.string(), ckpt_path.string(), d));
-  if (const auto d = first_difference(saved, sc.resolved, ""); !d.empty())
+  if (const auto d = first_difference(saved, YAML::Load(sc.resolved_yaml), ""); !d.empty())
     throw Error(fmt::format(
         "--resume: the scenario differs from the one {} was written with, at {}; only run.t_end, "
         "run.checkpoint_every, run.trajectory_every and the analysis section may change",

@@ -76,13 +76,6 @@ int thread_count() {
 #endif
 }
 
-std::string emit(const YAML::Node& n) {
-  YAML::Emitter out;
-  out.SetDoublePrecision(17);
-  out << n;
-  return out.c_str();
-}
-
 RunResult run_in(const Scenario& sc, const RunOptions& opt) {
   if (opt.resume && opt.overwrite)
     throw Error("--resume and --overwrite exclude each other: continue the run, or replace it");
@@ -106,13 +99,13 @@ RunResult run_in(const Scenario& sc, const RunOptions& opt) {
   LogScope log((dir / "run.log").string(), opt.resume);
   SignalScope signals(opt.handle_signals);
 
-  auto scene = Scene::build(sc, !opt.resume);
+  auto scene = Scene::build(compose(sc), !opt.resume);
   auto integrator =
       Registry::global().make<Integrator>(sc.integrator_kind, sc.integrator, sc.medium);
-  const std::string scenario_yaml = emit(sc.resolved);
+  const std::string scenario_yaml = sc.resolved_yaml;
   const std::size_t n_samples = sample_count(sc);
-  const auto checkpoint_every = static_cast<std::size_t>(sc.run.get("checkpoint_every", 100));
-  const auto trajectory_every = static_cast<std::size_t>(sc.run.get("trajectory_every", 1));
+  const auto checkpoint_every = static_cast<std::size_t>(sc.run["checkpoint_every"]);
+  const auto trajectory_every = static_cast<std::size_t>(sc.run["trajectory_every"]);
   const int threads = thread_count();
 
   std::vector<SeriesPoint> series;

@@ -1,6 +1,8 @@
 #pragma once
 // The output directory of a run: checked, made writable and locked before a run
 // uses it, and guarded against a fresh run replacing an earlier one's results.
+#include <yaml-cpp/yaml.h>
+
 #include <filesystem>
 #include <string>
 

@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 #include <yaml-cpp/eventhandler.h>
+#include <yaml-cpp/yaml.h>
 
 #include <algorithm>
 #include <charconv>
@@ -16,6 +17,7 @@
 #include "framework/api/error.hpp"
 #include "framework/api/integrator.hpp"
 #include "framework/api/registry.hpp"
+#include "framework/config/compose.hpp"
 
 namespace coagulum {
 
@@ -67,6 +69,16 @@ Schema analysis_schema() {
               non_negative("plateau_slope_fraction", "-", 0.1,
                            "t_c is reached when the final slope of n_p is at most this fraction "
                            "of the growth slope")};
+  return s;
+}
+
+Schema integrator_section_schema() {
+  Schema s;
+  s.strings = {{"kind",
+                {},
+                "verlet",
+                "the integrator plug-in, whose own keys follow; the whole section may be left "
+                "out"}};
   return s;
 }
 
@@ -158,8 +170,11 @@ class Validator {
   }
 
   // Checks a mapping against a schema; fills defaults; records the resolved values.
+  // `at` is where to report what concerns the section as a whole (keys that
+  // exclude each other); by default the section itself.
   Params section(const YAML::Node& node, const std::string& path, const Schema& schema,
-                 YAML::Node resolved, const std::set<std::string>& skip = {}) {
+                 YAML::Node resolved, const std::set<std::string>& skip = {},
+                 const YAML::Node& at = YAML::Node()) {
     Params out;
     if (node.IsDefined() && !node.IsNull() && !node.IsMap()) {
       error(node, path, fmt::format("expected a mapping of keys, got {}", node_type(node)));
@@ -198,13 +213,13 @@ class Validator {
           }
           out.set(key, x);
           resolved[key] = x;
-        } else if (auto it = schema.strings.find(key); it != schema.strings.end()) {
+        } else if (const StringSpec* str = schema.find_string(key)) {
           if (!v.IsScalar()) {
             error(v.IsNull() ? kv.first : v, kpath,
                   fmt::format("expected a name, got {}", node_type(v)));
             continue;
           }
-          const auto& allowed = it->second;
+          const auto& allowed = str->allowed;
           if (!allowed.empty() &&
               std::find(allowed.begin(), allowed.end(), v.Scalar()) == allowed.end()) {
             error(v, kpath, fmt::format("'{}' is not one of: {}", v.Scalar(), join(allowed)));
@@ -215,7 +230,7 @@ class Validator {
         } else {
           std::vector<std::string> known;
           for (const auto& p : schema.params) known.push_back(p.name);
-          for (const auto& [k, _] : schema.strings) known.push_back(k);
+          for (const auto& k : schema.strings) known.push_back(k.name);
           for (const auto& k : skip) known.push_back(k);
           error(
               kv.first, kpath,
@@ -223,15 +238,31 @@ class Validator {
                           known.empty() ? std::string("no keys here") : "one of: " + join(known)));
         }
       }
+    for (const auto& p : schema.params)
+      if (!p.alternative.empty() && seen.count(p.name) && seen.count(p.alternative))
+        error(at.IsDefined() ? at : node, path,
+              fmt::format("give {} or {}, not both", p.name, p.alternative));
     for (const auto& p : schema.params) {
       if (seen.count(p.name)) continue;
+      if (!p.alternative.empty() && seen.count(p.alternative)) continue;  // given in its place
       if (p.required())
         error(node, path + "." + p.name,
               fmt::format("missing required key '{}' ({}, {})", p.name, p.unit, p.doc));
       else if (p.default_value) {
         out.set(p.name, *p.default_value);
-        resolved[p.name] = *p.default_value;
+        if (p.alternative.empty()) resolved[p.name] = *p.default_value;
       }
+    }
+    // A name's default is filled in but not written into the resolved
+    // scenario, which records the names the file gives (as it always has, so
+    // that earlier runs' scenarios compare equal on --resume).
+    for (const auto& p : schema.strings) {
+      if (seen.count(p.name)) continue;
+      if (p.required())
+        error(node, path + "." + p.name,
+              fmt::format("missing required key '{}' ({})", p.name, p.doc));
+      else if (p.default_value)
+        out.set_str(p.name, *p.default_value);
     }
     return out;
   }
@@ -341,26 +372,6 @@ struct DocumentMarks : YAML::EventHandler {
     if (roots.size() < starts.size()) roots.push_back(m);
   }
 };
-
-template <class Base>
-void construct(const PluginInfo& info, const Params& p, const Medium& m) {
-  (void)Registry::global().make<Base>(info.name, p, m);
-}
-
-// Builds a plug-in once and drops it, so that the checks its constructor makes
-// (keys that exclude each other, sizes that leave no room) are reported with the
-// place in the scenario that configures it.
-void construct(const PluginInfo& info, const Params& p, const Medium& m) {
-  switch (info.kind) {
-    case PluginKind::normal: construct<NormalTerm>(info, p, m); break;
-    case PluginKind::contact: construct<ContactModel>(info, p, m); break;
-    case PluginKind::contact_term: construct<ContactTerm>(info, p, m); break;
-    case PluginKind::wall: construct<WallTerm>(info, p, m); break;
-    case PluginKind::particle: construct<ParticleTerm>(info, p, m); break;
-    case PluginKind::domain: construct<Domain>(info, p, m); break;
-    case PluginKind::integrator: construct<Integrator>(info, p, m); break;
-  }
-}
 
 // Why a scenario name cannot be a directory of its own (empty when it can).
 std::string name_problem(const std::string& name) {
@@ -574,7 +585,7 @@ Scenario parse_scenario(const std::string& text, const std::string& source,
             fmt::format("expected a mapping of plug-in names, got {}", node_type(in)));
   } else {
     res["interactions"] = YAML::Node(YAML::NodeType::Map);
-    int contact_models = 0;
+    std::map<PluginKind, int> taken;  // plug-ins of the kinds a scene takes one of
     std::map<std::string, YAML::Mark> seen;
     if (in.IsMap())
       for (const auto& kv : in) {
@@ -583,18 +594,17 @@ Scenario parse_scenario(const std::string& text, const std::string& source,
         const std::string& name = *key;
         const std::string path = "interactions." + name;
         const PluginInfo* info = Registry::global().find(name);
-        if (info && (info->kind == PluginKind::domain || info->kind == PluginKind::integrator)) {
+        if (info && !is_interaction(info->kind)) {
           v.error(kv.first, path,
                   fmt::format("'{}' is not an interaction but a plug-in of kind {}; name it as "
                               "{}.kind instead",
-                              name, kind_name(info->kind), kind_name(info->kind)));
+                              name, kind_name(info->kind), kind_info(info->kind).section));
           continue;
         }
         if (!info) {
           std::vector<std::string> known;
           for (const PluginInfo* p : Registry::global().all())
-            if (p->kind != PluginKind::domain && p->kind != PluginKind::integrator)
-              known.push_back(p->name);
+            if (is_interaction(p->kind)) known.push_back(p->name);
           v.error(
               kv.first, path,
               fmt::format("unknown interaction plug-in '{}'; registered: {} (out-of-tree plug-ins "
@@ -602,11 +612,11 @@ Scenario parse_scenario(const std::string& text, const std::string& source,
                           name, join(known)));
           continue;
         }
-        if (info->kind == PluginKind::contact && ++contact_models > 1)
-          v.error(kv.first, path, "a scene takes one contact model");
+        if (kind_info(info->kind).count == KindCount::one && ++taken[info->kind] > 1)
+          v.error(kv.first, path, fmt::format("a scene takes one {}", kind_info(info->kind).noun));
         res["interactions"][name] = YAML::Node(YAML::NodeType::Map);
-        sc.interactions.emplace_back(
-            name, v.section(kv.second, path, info->schema, res["interactions"][name]));
+        sc.interactions.emplace_back(name, v.section(kv.second, path, info->schema,
+                                                     res["interactions"][name], {}, kv.first));
         interaction_keys.push_back(kv.first);
       }
     for (std::size_t k = 0; k < sc.interactions.size(); ++k) {
@@ -619,9 +629,10 @@ Scenario parse_scenario(const std::string& text, const std::string& source,
   }
 
   if (const YAML::Node it = root["integrator"]; !it.IsDefined()) {
-    sc.integrator_kind = "verlet";
-    sc.integrator = Params::defaults(Registry::global().find("verlet")->schema);
-    res["integrator"]["kind"] = "verlet";
+    const std::string kind = *integrator_section_schema().find_string("kind")->default_value;
+    sc.integrator_kind = kind;
+    sc.integrator = Params::defaults(Registry::global().find(kind)->schema);
+    res["integrator"]["kind"] = kind;
     for (const auto& [k, x] : sc.integrator.values()) res["integrator"][k] = x;
   } else if (const PluginInfo* info =
                  v.kind(it, place(root, "integrator"), "integrator", PluginKind::integrator)) {
@@ -675,22 +686,13 @@ Scenario parse_scenario(const std::string& text, const std::string& source,
   res["numerics"] = YAML::Node(YAML::NodeType::Map);
   sc.numerics = v.section(root["numerics"], "numerics", numerics_schema(), res["numerics"]);
 
+  // Composing builds every plug-in, so that the checks their constructors make
+  // are reported at the place that configures each.
   if (v.errors().empty()) {
     sc.medium = Medium::from(sc.material, sc.fluid);
-    const Registry& reg = Registry::global();
-    auto probe = [&](const std::string& name, const Params& p, const YAML::Node& at,
-                     const std::string& path) {
-      try {
-        construct(*reg.find(name), p, sc.medium);
-      } catch (const std::exception& e) {
-        v.error(at, path, e.what());
-      }
-    };
-    for (std::size_t k = 0; k < sc.interactions.size(); ++k)
-      probe(sc.interactions[k].first, sc.interactions[k].second, interaction_keys[k],
-            "interactions." + sc.interactions[k].first);
-    probe(sc.domain_kind, sc.domain, root["domain"], "domain");
-    probe(sc.integrator_kind, sc.integrator, root["integrator"], "integrator");
+    compose(sc, [&](const std::string& path, std::size_t k, const std::exception& e) {
+      v.error(k < interaction_keys.size() ? interaction_keys[k] : root[path], path, e.what());
+    });
   }
 
   if (!v.errors().empty()) {
@@ -699,7 +701,10 @@ Scenario parse_scenario(const std::string& text, const std::string& source,
     for (const auto& e : v.errors()) msg += "\n  " + e;
     throw Error(msg);
   }
-  sc.resolved = res;
+  YAML::Emitter out;
+  out.SetDoublePrecision(17);
+  out << res;
+  sc.resolved_yaml = out.c_str();
   return sc;
 }
 

@@ -14,8 +14,6 @@ static int omp_get_num_threads() { return 1; }
 #endif
 
 #include "framework/api/error.hpp"
-#include "framework/api/registry.hpp"
-#include "framework/config/scenario.hpp"
 
 namespace coagulum {
 
@@ -60,58 +58,23 @@ Scene::Scene(Medium medium, std::unique_ptr<Domain> domain, std::unique_ptr<Norm
                        r_near);
 }
 
-std::unique_ptr<Scene> Scene::build(const Scenario& sc, bool place) {
-  const Registry& reg = Registry::global();
-  auto make_err = [&](const std::string& name, const std::exception& e) {
-    return Error(fmt::format("{}: interactions.{}: {}", sc.source, name, e.what()));
-  };
-  std::vector<std::unique_ptr<NormalTerm>> normal;
-  std::unique_ptr<ContactModel> contact;
-  std::vector<std::unique_ptr<ContactTerm>> contact_terms;
-  std::vector<std::unique_ptr<WallTerm>> walls;
-  std::vector<std::unique_ptr<ParticleTerm>> particles;
-  for (const auto& [name, params] : sc.interactions) {
-    const PluginInfo* info = reg.find(name);
-    try {
-      switch (info->kind) {
-        case PluginKind::normal:
-          normal.push_back(reg.make<NormalTerm>(name, params, sc.medium));
-          break;
-        case PluginKind::contact: contact = reg.make<ContactModel>(name, params, sc.medium); break;
-        case PluginKind::contact_term:
-          contact_terms.push_back(reg.make<ContactTerm>(name, params, sc.medium));
-          break;
-        case PluginKind::wall: walls.push_back(reg.make<WallTerm>(name, params, sc.medium)); break;
-        case PluginKind::particle:
-          particles.push_back(reg.make<ParticleTerm>(name, params, sc.medium));
-          break;
-        default: break;
-      }
-    } catch (const Error& e) {
-      throw make_err(name, e);
-    }
-  }
+std::unique_ptr<Scene> Scene::build(Composition c, bool place) {
   std::unique_ptr<NormalProfile> profile;
   try {
-    profile = std::make_unique<NormalProfile>(std::move(normal), std::move(contact));
+    profile =
+        std::make_unique<NormalProfile>(std::move(c.normal_terms), std::move(c.contact_model));
   } catch (const Error& e) {
-    throw Error(fmt::format("{}: interactions: {}", sc.source, e.what()));
+    throw Error(fmt::format("{}: interactions: {}", c.source, e.what()));
   }
-  profile->tabulate(static_cast<int>(sc.numerics["pair_table"]), 2 * sc.medium.R_p);
-  std::unique_ptr<Domain> domain;
-  try {
-    domain = reg.make<Domain>(sc.domain_kind, sc.domain, sc.medium);
-  } catch (const Error& e) {
-    throw Error(fmt::format("{}: domain: {}", sc.source, e.what()));
-  }
-  auto scene =
-      std::make_unique<Scene>(sc.medium, std::move(domain), std::move(profile),
-                              std::move(contact_terms), std::move(walls), std::move(particles));
+  profile->tabulate(c.pair_table, 2 * c.medium.R_p);
+  auto scene = std::make_unique<Scene>(c.medium, std::move(c.domain), std::move(profile),
+                                       std::move(c.contact_terms), std::move(c.wall_terms),
+                                       std::move(c.particle_terms));
   if (place) {
     try {
-      scene->domain().initialize(scene->state, sc.seed);
+      scene->domain().initialize(scene->state, c.seed);
     } catch (const Error& e) {
-      throw Error(fmt::format("{}: domain: {}", sc.source, e.what()));
+      throw Error(fmt::format("{}: domain: {}", c.source, e.what()));
     }
     scene->sort_spatially();
     scene->end_step();
@@ -161,21 +124,10 @@ Scene::LinearDrag Scene::linear_drag() const {
 void Scene::set_exact_drag(bool on) {
   exact_drag_ = on;
   force_particle_terms_.clear();
-  fused_cv_ = fused_cw_ = 0;
-  double u0 = 0;
-  const bool linear_flow = domain_->linear_shear_flow(u0);
-  flow_G_ = domain_->shear_rate();
-  flow_u0_ = u0;
   for (const auto& t : particle_terms_) {
-    const double cv = t->translational_coefficient(), cw = t->rotational_coefficient();
-    const bool linear = cv != 0 || cw != 0;
+    const bool linear = t->translational_coefficient() != 0 || t->rotational_coefficient() != 0;
     if (on && linear) continue;  // the integrator's
-    if (linear && linear_flow) {
-      fused_cv_ += cv;
-      fused_cw_ += cw;
-    } else {
-      force_particle_terms_.push_back(t.get());
-    }
+    force_particle_terms_.push_back(t.get());
   }
 }
 
@@ -229,19 +181,7 @@ PairKinematics kinematics(const State& s, std::size_t i, std::size_t j, double n
 }  // namespace
 
 void Scene::particle_forces(const State& s, std::size_t begin, std::size_t end, Forces& f) const {
-  const double w_F = domain_->fluid_rotation();
-  if (fused_cv_ != 0 || fused_cw_ != 0)
-    for (std::size_t i = begin; i < end; ++i) {
-      f.fx[i] += fused_cv_ * (flow_G_ * s.y[i] + flow_u0_ - s.vx[i]);
-      f.fy[i] -= fused_cv_ * s.vy[i];
-      f.torque[i] += fused_cw_ * (w_F - s.omega[i]);
-    }
-  if (!force_particle_terms_.empty())
-    for (std::size_t i = begin; i < end; ++i) {
-      ParticleSample p{s.vx[i], s.vy[i], s.omega[i], 0, 0, w_F};
-      domain_->fluid_velocity(s.x[i], s.y[i], p.ux, p.uy);
-      for (const ParticleTerm* t : force_particle_terms_) t->add(p, f.fx[i], f.fy[i], f.torque[i]);
-    }
+  for (const ParticleTerm* t : force_particle_terms_) t->add_block(s, begin, end, *domain_, f);
   for (const auto& term : wall_terms_) {
     const double range = term->range();
     for (const Wall& w : walls_)

@@ -8,23 +8,11 @@
 #include "framework/api/domain.hpp"
 #include "framework/api/state.hpp"
 #include "framework/api/terms.hpp"
+#include "framework/config/compose.hpp"
 #include "framework/engine/neighbors.hpp"
 #include "framework/engine/profile.hpp"
 
 namespace coagulum {
-
-struct Scenario;
-
-// Forces and torques on every particle (N, N m).
-struct Forces {
-  Eigen::ArrayXd fx, fy, torque;
-  void reset(std::size_t n) {
-    const auto m = static_cast<Eigen::Index>(n);
-    fx.setZero(m);
-    fy.setZero(m);
-    torque.setZero(m);
-  }
-};
 
 // A pair in contact (h < h_x at the last accepted step) and where its history
 // lives in the history vector.
@@ -36,9 +24,11 @@ struct Contact {
 // A scene: the state plus exactly the plug-ins its scenario composes.
 class Scene {
  public:
-  // Builds the composition; places the particles when `place` is set (then
-  // sorts them spatially, sort_spatially).
-  static std::unique_ptr<Scene> build(const Scenario& sc, bool place = true);
+  // The scene of a composition (compose(scenario)), which it takes apart: its
+  // terms and domain, joined and tabulated (its integrator is left unused).
+  // Places the particles when `place` is set (then sorts them spatially,
+  // sort_spatially).
+  static std::unique_ptr<Scene> build(Composition c, bool place = true);
 
   Scene(Medium medium, std::unique_ptr<Domain> domain, std::unique_ptr<NormalProfile> profile,
         std::vector<std::unique_ptr<ContactTerm>> contact_terms,
@@ -127,10 +117,9 @@ class Scene {
   std::vector<int> history_offsets_;  // per contact term
   std::vector<std::unique_ptr<WallTerm>> wall_terms_;
   std::vector<std::unique_ptr<ParticleTerm>> particle_terms_;
-  std::vector<const ParticleTerm*> force_particle_terms_;  // evaluated through add()
-  // The drag of the linear terms compute evaluates, fused into one loop in a
-  // linear shear flow u = (G y + u0, 0).
-  double fused_cv_ = 0, fused_cw_ = 0, flow_G_ = 0, flow_u0_ = 0;
+  // The particle terms compute evaluates (in exact-drag mode, those that
+  // report no drag coefficient), in the scenario's order.
+  std::vector<const ParticleTerm*> force_particle_terms_;
   bool exact_drag_ = false;
   // Pair-loop constants, fixed at set-up.
   const ContactModel* cm_ = nullptr;
