@@ -12,6 +12,7 @@ namespace {
 class FreeDomain final : public Domain {
  public:
   FreeDomain(const Params& p, const Medium& m) : h0_(p["h0"]), Pe_(p["Pe"]), m_(m) {}
+  Box2 box() const override { return {}; }  // unbounded along x and y
   bool linear_shear_flow(double& u0) const override {
     u0 = 0;
     return true;  // quiescent

@@ -125,8 +125,8 @@ class ShearCell2d final : public Domain {
       ++k;
     }
   }
-  bool periodic_x() const override { return true; }
-  double Lx() const override { return L_; }
+  // Periodic in x, walls at y = 0 and y = H.
+  Box2 box() const override { return Box2{}.with_period(0, L_).with_walls(1, 0.0, H_); }
   std::vector<Wall> walls() const override {
     return {{0.0, +1, 0.0}, {H_, -1, G_ * (H_ - 2 * m_.R_p)}};
   }

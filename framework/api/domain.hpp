@@ -1,7 +1,9 @@
 #pragma once
+#include <cmath>
 #include <cstdint>
 #include <vector>
 
+#include "framework/api/box.hpp"
 #include "framework/api/medium.hpp"
 #include "framework/api/state.hpp"
 
@@ -20,16 +22,23 @@ class Domain {
  public:
   virtual ~Domain() = default;
   virtual void initialize(State& s, std::uint64_t seed) const = 0;
-  virtual bool periodic_x() const { return false; }
-  virtual double Lx() const { return 0; }  // period when periodic_x()
-  virtual std::vector<Wall> walls() const { return {}; }
+  // The box (box.hpp): which axes are periodic and with what period, which
+  // bounded by walls. Unbounded unless overridden.
+  virtual Box2 box() const { return {}; }
+  bool periodic_x() const { return box().periodic(0); }
+  double Lx() const { return box().period(0); }  // period when periodic_x(), else 0
+  // The walls of the box's walled y axis (those at a finite y) with their
+  // velocities along x: at rest unless overridden (at the box's walls).
+  virtual std::vector<Wall> walls() const {
+    const Box2 b = box();
+    std::vector<Wall> w;
+    if (b.walled(1) && std::isfinite(b.lo(1))) w.push_back({b.lo(1), +1, 0.0});
+    if (b.walled(1) && std::isfinite(b.hi(1))) w.push_back({b.hi(1), -1, 0.0});
+    return w;
+  }
   // Whether a particle centre at (x, y) lies in the domain: on the particles'
   // side of every wall (whatever the radius; a periodic x is never left).
-  virtual bool contains(double /*x*/, double y) const {
-    for (const Wall& w : walls())
-      if (!(w.side * (y - w.y) >= 0)) return false;
-    return true;
-  }
+  bool contains(double x, double y) const { return box().contains({x, y}); }
   // The undisturbed fluid velocity at (x, y) and its local rotation rate omega/2.
   virtual void fluid_velocity(double /*x*/, double /*y*/, double& ux, double& uy) const {
     ux = 0;

@@ -38,9 +38,7 @@ Scene::Scene(Medium medium, std::unique_ptr<Domain> domain, std::unique_ptr<Norm
   r2_max_ = (R2_ + profile_->range()) * (R2_ + profile_->range());
   // In contact below (2 R_p + h_x)^2: the pair loop and end_step agree on it.
   r2_hx_ = cm_ ? (R2_ + profile_->h_x()) * (R2_ + profile_->h_x()) : 0.0;
-  periodic_x_ = domain_->periodic_x();
-  Lx_ = domain_->Lx();
-  inv_Lx_ = periodic_x_ ? 1.0 / Lx_ : 0.0;
+  box_ = domain_->box();
   for (const auto& t : contact_terms_) {
     history_offsets_.push_back(history_size_);
     history_size_ += t->history_size();
@@ -56,7 +54,7 @@ Scene::Scene(Medium medium, std::unique_ptr<Domain> domain, std::unique_ptr<Norm
   // (2 R_p + h_x) before the next build.
   const double skin = 0.2 * medium_.R_p;
   const double r_near = profile_->contact() ? 2 * medium_.R_p + profile_->h_x() + skin : 0.0;
-  neighbors_.configure(r_cut, skin, domain_->periodic_x(), domain_->Lx(), domain_->shear_rate(),
+  neighbors_.configure(r_cut, skin, box_.periodic(0), box_.period(0), domain_->shear_rate(),
                        r_near);
 }
 
@@ -328,8 +326,8 @@ void Scene::pair_rows(const State& s, std::size_t begin, std::size_t end, const 
   // Locals, not members: the stores to the force arrays could otherwise be
   // taken to change them, and every pair would reload them.
   const NormalProfile::PairTable table = profile_->pair_table();
-  const double r2_max = r2_max_, r2_hx = r2_hx_, L = Lx_, inv_L = inv_Lx_;
-  const bool periodic = periodic_x_;
+  const double r2_max = r2_max_, r2_hx = r2_hx_, L = box_.period(0), inv_L = box_.inverse_period(0);
+  const bool periodic = box_.periodic(0);
   const double* x = s.x.data();
   const double* y = s.y.data();
   for (std::size_t i = begin; i < end; ++i) {
@@ -338,7 +336,7 @@ void Scene::pair_rows(const State& s, std::size_t begin, std::size_t end, const 
       const std::size_t j = *p;
       double dx = x[j] - x[i];
       const double dy = y[j] - y[i];
-      if (periodic) dx = nearest_image(dx, L, inv_L);
+      if (periodic) dx = Box2::nearest_image(dx, L, inv_L);
       const double r2 = dx * dx + dy * dy;
       if (r2 >= r2_max) continue;
       if (r2 >= r2_hx) {  // not in contact: the normal force alone

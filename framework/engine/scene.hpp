@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "framework/api/box.hpp"
 #include "framework/api/domain.hpp"
 #include "framework/api/state.hpp"
 #include "framework/api/terms.hpp"
@@ -100,24 +101,32 @@ class Scene {
   std::uint64_t rhs_evaluations() const { return rhs_evaluations_; }
   const NeighborList& neighbors() const { return neighbors_; }
 
-  // dx reduced to its nearest periodic image: dx / L rounded to an integer by
-  // truncation of +-0.5, which needs no rounding-mode instruction.
+  // The domain's box (its periodic axes and walls), fixed at set-up.
+  const Box2& box() const { return box_; }
+  // dx reduced to its nearest periodic image of period L (Box::nearest_image).
   static double nearest_image(double dx, double L, double inv_L) {
-    const double q = dx * inv_L;
-    return dx - L * static_cast<double>(static_cast<std::int64_t>(q + (q >= 0 ? 0.5 : -0.5)));
+    return Box2::nearest_image(dx, L, inv_L);
   }
-  // Separation vector from i to j under the domain's periodicity.
+  // Separation vector from i to j: its nearest image in the domain's box.
   void separation(const State& s, std::size_t i, std::size_t j, double& dx, double& dy) const {
-    dx = s.x[j] - s.x[i];
-    dy = s.y[j] - s.y[i];
-    if (periodic_x_) dx = nearest_image(dx, Lx_, inv_Lx_);
+    const Box2::Vec d = box_.separation({s.x[i], s.y[i]}, {s.x[j], s.y[j]});
+    dx = d[0];
+    dy = d[1];
   }
   // Total potential energy (pair + wall) of state s, J.
   double potential_energy(const State& s) const;
   double kinetic_energy(const State& s) const;
 
  private:
-  // The pairs of neighbour rows [begin, end) into f.
+  // The pairs of neighbour rows [begin, end) into f. The loop keeps the
+  // box's period along x and its inverse as locals and images dx alone (the
+  // one periodic axis of a 2D box, Box2::nearest_image). In 3D the state and
+  // this loop take the dimension D as a template parameter: D coordinate and
+  // velocity arrays, the periods and inverses of the periodic axes as local
+  // arrays, the image taken per periodic axis in Box<D>::separation's order
+  // (a sheared box's gradient axis first, shifting the flow component by its
+  // image count times the offset); the spin becomes a vector and the
+  // tangential terms act in the tangent plane (MODEL.md §8).
   void pair_rows(const State& s, std::size_t begin, std::size_t end, const double* hist,
                  double* hist_rate, Forces& f) const;
   // Particle (fluid) and wall forces on particles [begin, end), added to f.
@@ -162,8 +171,7 @@ class Scene {
   std::vector<double> row_cost_;
   void update_row_cost();
   std::vector<std::size_t> end_step_counts_;
-  bool periodic_x_ = false;
-  double Lx_ = 0, inv_Lx_ = 0;
+  Box2 box_;
   double mass_ = 0, inertia_ = 0;
   mutable std::uint64_t rhs_evaluations_ = 0;
   static constexpr int kMaxHistory = 16;
