@@ -283,11 +283,11 @@ std::string profile_phases(Scene& scene, const Scenario& sc, const std::function
   const double t_end_step = time_per_call([&] { scene.end_step(); }, budget);
   double t_build = 0;
   if (scene.has_pair_terms()) {
-    NeighborList nl;
+    NeighborList<2> nl;
     const double h_x = scene.profile().h_x();
     nl.configure(
         2 * sc.medium.R_p + std::max(scene.profile().range(), std::isfinite(h_x) ? h_x : 0),
-        0.2 * sc.medium.R_p, scene.domain().periodic_x(), scene.domain().Lx());
+        0.2 * sc.medium.R_p, scene.domain().box());
     t_build = time_per_call([&] { nl.build(scene.state); }, budget);
   }
   const double seconds_per_step = time_per_call(step, budget);

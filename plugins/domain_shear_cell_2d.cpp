@@ -13,6 +13,7 @@
 #include "framework/api/domain.hpp"
 #include "framework/api/error.hpp"
 #include "framework/api/registry.hpp"
+#include "framework/engine/cell_grid.hpp"
 
 namespace coagulum {
 namespace {
@@ -70,20 +71,18 @@ class ShearCell2d final : public Domain {
 
   std::size_t count() const { return n_; }
 
-  // Random sequential addition on a cell grid, no two surfaces closer than
+  // Random sequential addition on the cell grid, no two surfaces closer than
   // min_gap, none closer to a wall than min_gap.
   void initialize(State& s, std::uint64_t seed) const override {
     const std::size_t n = count();
     const double R = m_.R_p, d_min = 2 * R + min_gap_;
     const double y_lo = R + min_gap_, y_hi = H_ - R - min_gap_;
-    // Cells at least d_min wide, and no more of them than about two per
-    // particle however dilute the particles are.
-    const double max_cells = 2.0 * static_cast<double>(n) + 16;
-    const double w = std::max({d_min, std::sqrt(L_) * std::sqrt(H_ / max_cells), L_ / max_cells});
-    const auto nx = static_cast<std::size_t>(std::max(1.0, std::floor(L_ / w)));
-    const auto ny = static_cast<std::size_t>(std::max(1.0, std::floor(H_ / w)));
-    const double cx = L_ / static_cast<double>(nx), cy = H_ / static_cast<double>(ny);
-    std::vector<std::vector<std::uint32_t>> cells(nx * ny);
+    // Cells at least d_min wide over the box, and no more of them than about
+    // two per particle however dilute the particles are.
+    const Box2 b = box();
+    CellGrid<2> grid;
+    grid.layout(b, d_min, 2.0 * static_cast<double>(n) + 16);
+    std::vector<std::vector<std::uint32_t>> cells(grid.cells());
     std::mt19937_64 rng(seed);
     std::uniform_real_distribution<double> ux(0, L_), uy(y_lo, y_hi);
     s.resize(n);
@@ -97,31 +96,21 @@ class ShearCell2d final : public Domain {
             "phi = {:g} is beyond what random sequential addition reaches here (about 0.5)",
             k * pi * R * R / (L_ * H_), k, n, max_attempts, phi_));
       const double x = ux(rng), y = uy(rng);
-      const std::size_t ix = std::min(nx - 1, static_cast<std::size_t>(x / cx));
-      const std::size_t iy = std::min(ny - 1, static_cast<std::size_t>(y / cy));
+      const std::size_t c = grid.cell_of({x, y});
       bool ok = true;
-      for (int ddy = -1; ddy <= 1 && ok; ++ddy) {
-        if ((ddy < 0 && iy == 0) || (ddy > 0 && iy + 1 >= ny)) continue;
-        const std::size_t jy = iy + ddy;
-        for (int ddx = -1; ddx <= 1 && ok; ++ddx) {
-          const std::size_t jx = (ix + nx + ddx) % nx;
-          for (std::uint32_t q : cells[jy * nx + jx]) {
-            double dx = s.x[q] - x;
-            dx -= L_ * std::nearbyint(dx / L_);
-            const double dy = s.y[q] - y;
-            if (dx * dx + dy * dy < d_min * d_min) {
-              ok = false;
-              break;
-            }
-          }
+      grid.for_each_neighbor_cell(c, [&](std::size_t c1) {
+        for (std::size_t q = 0; ok && q < cells[c1].size(); ++q) {
+          const std::uint32_t j = cells[c1][q];
+          const Box2::Vec d = b.separation({x, y}, {s.x[j], s.y[j]});
+          if (d[0] * d[0] + d[1] * d[1] < d_min * d_min) ok = false;
         }
-      }
+      });
       if (!ok) continue;
       s.x[k] = x;
       s.y[k] = y;
       fluid_velocity(x, y, s.vx[k], s.vy[k]);
       s.omega[k] = fluid_rotation();
-      cells[iy * nx + ix].push_back(static_cast<std::uint32_t>(k));
+      cells[c].push_back(static_cast<std::uint32_t>(k));
       ++k;
     }
   }

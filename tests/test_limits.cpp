@@ -110,8 +110,8 @@ TEST_CASE("limits: a dilute shear cell places its particles and lists their pair
     CHECK(s.y[i] >= R);
     CHECK(s.y[i] <= 0.5e-2 - R);
   }
-  NeighborList nl;
-  nl.configure(3 * R, 0.5 * R, true, 1e-2);
+  NeighborList<2> nl;
+  nl.configure(3 * R, 0.5 * R, Box2{}.with_period(0, 1e-2));
   nl.build(s);
   CHECK(nl.rows() == 64);
 }
@@ -124,8 +124,8 @@ TEST_CASE("limits: the neighbour list bins sparse particles on O(N) cells and fi
     s.x[i] = static_cast<double>(i / 2 % 10) + (i % 2 ? 1e-6 : 0.0);
     s.y[i] = static_cast<double>(i / 20);
   }
-  NeighborList nl;
-  nl.configure(1.5e-6, 1e-7, false, 0);
+  NeighborList<2> nl;
+  nl.configure(1.5e-6, 1e-7, Box2{});
   nl.build(s);
   REQUIRE(nl.pairs() == 100);
   for (std::size_t i = 0; i < 200; i += 2) {
@@ -144,8 +144,8 @@ TEST_CASE("limits: the neighbour list refuses particles that flew off or became 
   }
   s.x[20000] = 1e3;
   s.y[20000] = -1e3;
-  NeighborList nl;
-  nl.configure(1.2e-7, 1e-8, false, 0);
+  NeighborList<2> nl;
+  nl.configure(1.2e-7, 1e-8, Box2{});
   try {
     nl.build(s);
     FAIL("no error");

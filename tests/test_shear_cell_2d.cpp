@@ -360,7 +360,7 @@ TEST_CASE("neighbour list: particles carried by the shear need no rebuild - and 
       s.y[i] += jitter(rng);
     }
     scene->compute(s, nullptr, f, nullptr);  // rebuilds the list when it is stale
-    const NeighborList& nl = scene->neighbors();
+    const NeighborList<2>& nl = scene->neighbors();
     for (std::size_t i = 0; i < s.size(); ++i)
       for (std::size_t j = i + 1; j < s.size(); ++j) {
         double dx, dy;

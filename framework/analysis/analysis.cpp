@@ -10,8 +10,10 @@
 #include <limits>
 #include <utility>
 
+#include "framework/api/box.hpp"
 #include "framework/api/constants.hpp"
 #include "framework/api/error.hpp"
+#include "framework/engine/cell_grid.hpp"
 
 namespace coagulum {
 
@@ -19,7 +21,7 @@ namespace {
 
 using Edge = std::pair<std::uint32_t, std::uint32_t>;
 
-// The bond graph on a cell grid: cells at least r_c = 2 R_p + h_bond wide, so
+// The bond graph on the cell grid: cells at least r_c = 2 R_p + h_bond wide, so
 // that every bonded pair lies in the same or in adjacent cells. Vertices are the
 // particles in cell order (order[v] is the particle of vertex v), which keeps
 // both the pair search and the component search local in memory.
@@ -32,90 +34,31 @@ BondGraph bond_graph(const Eigen::ArrayXd& x, const Eigen::ArrayXd& y, const Bon
   const std::size_t n = static_cast<std::size_t>(x.size());
   BondGraph bg;
   const double r_c = 2 * g.R_p + g.h_bond, r2 = r_c * r_c;
-  const double Lx = g.Lx;
+  const Box2 box = g.periodic_x ? Box2{}.with_period(0, g.Lx) : Box2{};
 
-  Eigen::ArrayXd cx = x;
-  double x_lo = 0, width = Lx;
-  if (g.periodic_x) {
-    cx = x - Lx * (x / Lx).floor();
-    cx = (cx >= Lx).select(0.0, cx);  // rounding of a tiny negative x
-  } else {
-    x_lo = x.minCoeff();
-    width = x.maxCoeff() - x_lo;
-  }
-  const double y_lo = y.minCoeff(), height = y.maxCoeff() - y_lo;
-
-  // Keep the grid O(N) however sparse the particles are: widen the cells until
-  // there are at most ~2 per particle (and cell ids fit 32 bits).
-  const double max_cells = std::min(2.0 * static_cast<double>(n) + 16, 4294967295.0);
-  double w = r_c;
-  auto count_x = [&](double cw) { return std::max(1.0, std::floor(width / cw)); };
-  auto count_y = [&](double cw) { return std::max(1.0, std::floor(height / cw)); };
-  while (count_x(w) * count_y(w) > max_cells) w *= 1.5;
-  auto nx = static_cast<std::size_t>(count_x(w));
-  const auto ny = static_cast<std::size_t>(count_y(w));
-  if (g.periodic_x && nx < 3) nx = 1;  // the stencil would visit a cell twice
-  const double wx =
-      g.periodic_x ? Lx / static_cast<double>(nx) : std::max(width / static_cast<double>(nx), w);
-  const double wy = std::max(height / static_cast<double>(ny), w);
-
-  std::vector<std::uint32_t> cell(n);
-  std::vector<std::size_t> head(nx * ny + 1, 0);
-  for (std::size_t i = 0; i < n; ++i) {
-    const auto ix = static_cast<std::size_t>(
-        std::clamp(std::floor((cx[i] - x_lo) / wx), 0.0, static_cast<double>(nx - 1)));
-    const auto iy = static_cast<std::size_t>(
-        std::clamp(std::floor((y[i] - y_lo) / wy), 0.0, static_cast<double>(ny - 1)));
-    cell[i] = static_cast<std::uint32_t>(iy * nx + ix);
-    ++head[cell[i] + 1];
-  }
-  for (std::size_t c = 1; c < head.size(); ++c) head[c] += head[c - 1];
-  bg.order.resize(n);
-  {
-    std::vector<std::size_t> fill(head.begin(), head.end() - 1);
-    for (std::size_t i = 0; i < n; ++i) bg.order[fill[cell[i]]++] = static_cast<std::uint32_t>(i);
-  }
+  // Keep the grid O(N) however sparse the particles are: at most ~2 cells
+  // per particle.
+  CellGrid<2> grid;
+  CellGrid<2>::Guard guard;
+  guard.where = "find_aggregates";
+  grid.bin(box, {x.data(), y.data()}, n, r_c, 2.0 * static_cast<double>(n) + 16, guard);
+  bg.order = grid.order();
+  // The coordinates in cell order, x taken into the period.
   std::vector<double> sx(n), sy(n);
   for (std::size_t v = 0; v < n; ++v) {
-    sx[v] = cx[bg.order[v]];
+    sx[v] = box.wrap(0, x[bg.order[v]]);
     sy[v] = y[bg.order[v]];
   }
 
   bg.edges.reserve(4 * n);
-  const int x_span = nx == 1 ? 0 : 1;
-  const auto mx = static_cast<long long>(nx), my = static_cast<long long>(ny);
-  for (long long iy = 0; iy < my; ++iy)
-    for (long long ix = 0; ix < mx; ++ix) {
-      const auto c0 = static_cast<std::size_t>(iy * mx + ix);
-      for (int dy = -1; dy <= 1; ++dy) {
-        const long long jy = iy + dy;
-        if (jy < 0 || jy >= my) continue;
-        for (int dx = -x_span; dx <= x_span; ++dx) {
-          long long jx = ix + dx;
-          if (g.periodic_x)
-            jx = (jx + mx) % mx;
-          else if (jx < 0 || jx >= mx)
-            continue;
-          const auto c1 = static_cast<std::size_t>(jy * mx + jx);
-          for (std::size_t v = head[c0]; v < head[c0 + 1]; ++v)
-            for (std::size_t u = std::max(head[c1], v + 1); u < head[c1 + 1]; ++u) {
-              double ddx = sx[u] - sx[v];
-              if (g.periodic_x) {  // minimum image; |ddx| < Lx here
-                if (ddx > 0.5 * Lx)
-                  ddx -= Lx;
-                else if (ddx < -0.5 * Lx)
-                  ddx += Lx;
-              }
-              const double ddy = sy[u] - sy[v];
-              // h = u - 2 R_p < h_bond  <=>  u^2 < (2 R_p + h_bond)^2
-              if (ddx * ddx + ddy * ddy < r2) {
-                bg.edges.emplace_back(static_cast<std::uint32_t>(v), static_cast<std::uint32_t>(u));
-                bg.edges.emplace_back(static_cast<std::uint32_t>(u), static_cast<std::uint32_t>(v));
-              }
-            }
-        }
-      }
+  grid.for_each_candidate([&](std::size_t v, std::size_t u) {
+    const Box2::Vec d = box.separation({sx[v], sy[v]}, {sx[u], sy[u]});
+    // h = u - 2 R_p < h_bond  <=>  u^2 < (2 R_p + h_bond)^2
+    if (d[0] * d[0] + d[1] * d[1] < r2) {
+      bg.edges.emplace_back(static_cast<std::uint32_t>(v), static_cast<std::uint32_t>(u));
+      bg.edges.emplace_back(static_cast<std::uint32_t>(u), static_cast<std::uint32_t>(v));
     }
+  });
   return bg;
 }
 

@@ -1,29 +1,49 @@
 #pragma once
-// Neighbour search: a Verlet list with a skin, built from a cell grid, minimum
-// image along a periodic x. Rebuilt when a pair might have closed the skin
-// since the last build: in a linear shear flow u_x = G y the displacements are
-// measured from the affine motion G y0 t (which moves neighbours apart only by
-// G |y_i - y_j| t), so particles carried by the flow need no rebuild.
+// Neighbour search: a Verlet list with a skin, built from the cell grid
+// (cell_grid.hpp), with the box's nearest images (box.hpp). Rebuilt when a
+// pair might have closed the skin since the last build: in a linear shear
+// flow u_x = G y (flow along axis 0, gradient along axis 1) the displacements
+// are measured from the affine motion G y0 t (which moves neighbours apart
+// only by G |y_i - y_j| t), so particles carried by the flow need no rebuild.
+//
+// The dimension D is a compile-time parameter: the positions come as D
+// coordinate arrays. NeighborList<2> serves the 2D engine (with overloads
+// taking its State); NeighborList<3> is instantiated for the 3D engine. With
+// a sheared (Lees-Edwards) box, the box given to configure() fixes the image
+// offset of the build: a box whose offset moves with time is passed anew
+// (configure) before each build, and stale() must then count the offset's
+// change since the build as a displacement of G L_gradient t along the flow.
+#include <array>
 #include <cstdint>
 #include <vector>
 
+#include "framework/api/box.hpp"
 #include "framework/api/state.hpp"
+#include "framework/engine/cell_grid.hpp"
 
 namespace coagulum {
 
+template <int D>
 class NeighborList {
  public:
+  using Points = std::array<const double*, D>;
+
   // r_cut: the largest centre distance at which a pair interacts.
+  // box: the periodic axes and their images.
   // G: the shear rate of the flow the particles are carried by (0: quiescent).
   // r_near: entries closer than this at the build are listed once more as
   // near(); until the next build only they can come closer than r_near - skin.
-  void configure(double r_cut, double skin, bool periodic_x, double Lx, double G = 0,
-                 double r_near = 0);
-  bool stale(const State& s) const;
-  void build(const State& s);
-  void ensure(const State& s) {
-    if (stale(s)) build(s);
+  void configure(double r_cut, double skin, const Box<D>& box, double G = 0, double r_near = 0);
+  // Whether the list may miss a pair of the n points p at time t.
+  bool stale(double t, const Points& p, std::size_t n) const;
+  void build(double t, const Points& p, std::size_t n);
+  void ensure(double t, const Points& p, std::size_t n) {
+    if (stale(t, p, n)) build(t, p, n);
   }
+  // The same for a 2D state (x and y arrays).
+  bool stale(const State& s) const requires(D == 2) { return stale(s.t, points(s), s.size()); }
+  void build(const State& s) requires(D == 2) { build(s.t, points(s), s.size()); }
+  void ensure(const State& s) requires(D == 2) { ensure(s.t, points(s), s.size()); }
 
   // Pairs (i < j) within r_cut + skin at the last build, as CSR rows.
   std::size_t rows() const { return start_.empty() ? 0 : start_.size() - 1; }
@@ -36,10 +56,12 @@ class NeighborList {
   std::uint64_t builds() const { return builds_; }
 
  private:
-  double r_cut_ = 0, skin_ = 0, Lx_ = 0, G_ = 0, t0_ = 0, r_near_ = 0;
+  static Points points(const State& s) requires(D == 2) { return {s.x.data(), s.y.data()}; }
+
+  double r_cut_ = 0, skin_ = 0, G_ = 0, t0_ = 0, r_near_ = 0;
+  Box<D> box_;
   std::vector<std::uint32_t> near_, near_row_;
-  bool periodic_ = false;
-  Eigen::ArrayXd x0_, y0_;
+  std::array<std::vector<double>, D> p0_;  // positions at the build
   std::vector<std::size_t> start_;
   std::vector<std::uint32_t> list_;
   std::uint64_t builds_ = 0;

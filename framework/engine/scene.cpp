@@ -54,8 +54,7 @@ Scene::Scene(Medium medium, std::unique_ptr<Domain> domain, std::unique_ptr<Norm
   // (2 R_p + h_x) before the next build.
   const double skin = 0.2 * medium_.R_p;
   const double r_near = profile_->contact() ? 2 * medium_.R_p + profile_->h_x() + skin : 0.0;
-  neighbors_.configure(r_cut, skin, box_.periodic(0), box_.period(0), domain_->shear_rate(),
-                       r_near);
+  neighbors_.configure(r_cut, skin, box_, domain_->shear_rate(), r_near);
 }
 
 std::unique_ptr<Scene> Scene::build(const Scenario& sc, bool place) {

@@ -99,7 +99,7 @@ class Scene {
   void rhs(double t, const double* y, double* ydot) const;
 
   std::uint64_t rhs_evaluations() const { return rhs_evaluations_; }
-  const NeighborList& neighbors() const { return neighbors_; }
+  const NeighborList<2>& neighbors() const { return neighbors_; }
 
   // The domain's box (its periodic axes and walls), fixed at set-up.
   const Box2& box() const { return box_; }
@@ -175,7 +175,7 @@ class Scene {
   double mass_ = 0, inertia_ = 0;
   mutable std::uint64_t rhs_evaluations_ = 0;
   static constexpr int kMaxHistory = 16;
-  mutable NeighborList neighbors_;
+  mutable NeighborList<2> neighbors_;
   mutable std::vector<Forces> thread_forces_;  // rebuilt lazily for whatever state is evaluated
 };
 
