@@ -57,6 +57,7 @@ class Box {
       throw Error("a periodic axis needs a finite period > 0, not " + text(L));
     Box b = *this;
     b.boundary_[axis] = Boundary::periodic;
+    if (axis != b.gradient_) b.plain_ |= 1u << axis;
     b.L_[axis] = L;
     b.inv_L_[axis] = 1.0 / L;
     b.lo_[axis] = -std::numeric_limits<double>::infinity();
@@ -72,6 +73,7 @@ class Box {
       throw Error("the gradient and flow axes of a sheared box stay periodic");
     Box b = *this;
     b.boundary_[axis] = Boundary::walls;
+    b.plain_ &= ~(1u << axis);
     b.L_[axis] = b.inv_L_[axis] = 0;
     b.lo_[axis] = lo;
     b.hi_[axis] = hi;
@@ -88,6 +90,7 @@ class Box {
     Box b = *this;
     b.gradient_ = gradient;
     b.flow_ = flow;
+    b.plain_ &= ~(1u << gradient);
     return b.with_shear_offset(offset);
   }
   // The same sheared box at another offset (a steady shear moves it with time).
@@ -131,14 +134,9 @@ class Box {
   Vec separation(const Vec& a, const Vec& b) const {
     Vec d;
     for (int k = 0; k < D; ++k) d[k] = b[k] - a[k];
-    if (gradient_ >= 0) {
-      const auto m = static_cast<double>(image_count(d[gradient_], inv_L_[gradient_]));
-      d[gradient_] -= L_[gradient_] * m;
-      d[flow_] -= offset_ * m;
-    }
+    if (gradient_ >= 0) d = shear_image(d);
     for (int k = 0; k < D; ++k)
-      if (boundary_[k] == Boundary::periodic && k != gradient_)
-        d[k] = nearest_image(d[k], L_[k], inv_L_[k]);
+      if (plain_ & (1u << k)) d[k] = nearest_image(d[k], L_[k], inv_L_[k]);
     return d;
   }
 
@@ -168,8 +166,7 @@ class Box {
       p[flow_] -= offset_ * static_cast<double>(m[gradient_]);
     }
     for (int k = 0; k < D; ++k)
-      if (boundary_[k] == Boundary::periodic && k != gradient_)
-        p[k] = wrap_period(p[k], L_[k], m[k]);
+      if (plain_ & (1u << k)) p[k] = wrap_period(p[k], L_[k], m[k]);
     return m;
   }
 
@@ -178,6 +175,15 @@ class Box {
     if (axis < 0 || axis >= D)
       throw Error("a box axis must lie in [0, " + std::to_string(D) + "), not " +
                   std::to_string(axis));
+  }
+  // d at its image along a sheared gradient axis, the flow component moved
+  // by the image count times the offset. Out of line and by value, so that
+  // the separation of an unsheared box keeps its components in registers.
+  [[gnu::noinline]] Vec shear_image(Vec d) const {
+    const auto m = static_cast<double>(image_count(d[gradient_], inv_L_[gradient_]));
+    d[gradient_] -= L_[gradient_] * m;
+    d[flow_] -= offset_ * m;
+    return d;
   }
   static std::string text(double v) {
     char buf[32];
@@ -203,6 +209,7 @@ class Box {
   std::array<Boundary, D> boundary_{};
   std::array<double, D> L_{}, inv_L_{};
   std::array<double, D> lo_{}, hi_{};
+  unsigned plain_ = 0;  // the periodic axes imaged on their own (not a sheared gradient axis)
   int gradient_ = -1, flow_ = -1;
   double offset_ = 0;
 };

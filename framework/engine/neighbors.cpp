@@ -28,17 +28,18 @@ bool NeighborList<D>::stale(double t, const Points& p, std::size_t n) const {
   // most both non-affine displacements plus the shear of their height
   // difference, which is below r_cut + skin for any pair that close now.
   const double shear = G_ * dt;
-  const double* x = p[0];
-  const double* x0 = p0_[0].data();
-  const double* y0 = p0_[1].data();
+  // The arrays as locals: the loop then loads no pointer per particle.
+  const Points now = p;
+  Points then;
+  for (int k = 0; k < D; ++k) then[k] = p0_[k].data();
   const auto m = static_cast<std::ptrdiff_t>(n);
   double m2 = 0;
 #pragma omp parallel for reduction(max : m2) schedule(static) if (m >= 512)
   for (std::ptrdiff_t i = 0; i < m; ++i) {
-    const double dx = x[i] - x0[i] - shear * y0[i];
+    const double dx = now[0][i] - then[0][i] - shear * then[1][i];
     double d2 = dx * dx;
     for (int k = 1; k < D; ++k) {
-      const double d = p[k][i] - p0_[k][static_cast<std::size_t>(i)];
+      const double d = now[k][i] - then[k][i];
       d2 += d * d;
     }
     m2 = std::max(m2, d2);
