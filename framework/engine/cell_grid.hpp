@@ -13,9 +13,9 @@
 //
 // A sheared (Lees-Edwards) box: the cells across a face normal to the gradient
 // axis lie shifted by the image offset along the flow axis, so a stencil that
-// crosses that face covers the (up to four) flow cells that the shifted
-// images of its neighbours can fall in; the visits stay symmetric and visit
-// each cell once.
+// crosses that face covers the flow cells that the shifted images of its
+// neighbours can fall in (four, or five when a cell edge lies within rounding
+// of the reach); the visits stay symmetric and visit each cell once.
 //
 // The dimension D is a compile-time parameter; CellGrid<2> and CellGrid<3>
 // are instantiated in cell_grid.cpp.
