@@ -144,6 +144,9 @@ if(COAGULUM_TESTS)
   if(CMAKE_CXX_COMPILER_LAUNCHER)
     list(APPEND coagulum_plugin_cmake_args "-DCMAKE_CXX_COMPILER_LAUNCHER=${CMAKE_CXX_COMPILER_LAUNCHER}")
   endif()
+  # The layers of docs/architecture.md: no include reaches a layer it is not built on.
+  add_test(NAME layers COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/scripts/check_layers
+    ${CMAKE_CURRENT_SOURCE_DIR})
   add_test(NAME install_find_package
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/install/check_install.sh
       ${CMAKE_BINARY_DIR} ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_COMMAND} ${coagulum_plugin_cmake_args})

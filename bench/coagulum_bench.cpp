@@ -30,6 +30,7 @@
 #include "framework/api/integrator.hpp"
 #include "framework/api/numerics.hpp"
 #include "framework/api/registry.hpp"
+#include "framework/config/compose.hpp"
 #include "framework/config/scenario.hpp"
 #include "framework/engine/neighbors.hpp"
 #include "framework/engine/scene.hpp"

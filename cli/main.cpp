@@ -18,6 +18,7 @@
 #include "framework/app/pec.hpp"
 #include "framework/app/run.hpp"
 #include "framework/app/sweep.hpp"
+#include "framework/config/compose.hpp"
 #include "framework/config/scenario.hpp"
 #include "framework/engine/scene.hpp"
 #include "framework/io/summary.hpp"

@@ -7,6 +7,7 @@
 #include <memory>
 #include <string>
 
+#include "framework/config/compose.hpp"
 #include "framework/config/scenario.hpp"
 #include "framework/engine/scene.hpp"
 

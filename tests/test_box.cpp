@@ -19,6 +19,7 @@
 
 #include "framework/api/box.hpp"
 #include "framework/api/error.hpp"
+#include "framework/config/compose.hpp"
 #include "framework/config/scenario.hpp"
 #include "framework/engine/cell_grid.hpp"
 #include "framework/engine/neighbors.hpp"
@@ -251,7 +252,7 @@ TEST_CASE("box: contains is the domain's wall rule: on the inner side of both wa
   CHECK(Box2{}.contains({1e300, -1e300}));
   // The shear cell states its box; its walls and contains follow from it.
   const Scenario sc = load_scenario(test::source_path("scenarios/quickstart.yaml"));
-  auto scene = Scene::build(sc, false);
+  auto scene = Scene::build(compose(sc), false);
   const Domain& d = scene->domain();
   const Box2 cell = d.box();
   CHECK(cell.periodic(0));

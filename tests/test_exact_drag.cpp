@@ -14,6 +14,7 @@
 #include "framework/api/error.hpp"
 #include "framework/api/integrator.hpp"
 #include "framework/api/registry.hpp"
+#include "framework/config/compose.hpp"
 #include "tests/support.hpp"
 
 using namespace coagulum;

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "framework/api/registry.hpp"
+#include "framework/config/compose.hpp"
 #include "framework/config/scenario.hpp"
 #include "framework/engine/scene.hpp"
 #include "tests/support.hpp"

@@ -8,6 +8,7 @@
 #include <limits>
 #include <memory>
 
+#include "framework/config/compose.hpp"
 #include "framework/config/scenario.hpp"
 #include "framework/engine/scene.hpp"
 #include "tests/reference/reference_csv.hpp"

@@ -20,6 +20,7 @@
 
 #include "framework/api/error.hpp"
 #include "framework/api/registry.hpp"
+#include "framework/config/compose.hpp"
 #include "tests/cli.hpp"
 #include "tests/support.hpp"
 

@@ -23,6 +23,7 @@
 
 #include "framework/api/integrator.hpp"
 #include "framework/api/registry.hpp"
+#include "framework/config/compose.hpp"
 #include "framework/config/scenario.hpp"
 #include "framework/engine/scene.hpp"
 

@@ -8,6 +8,7 @@
 
 #include "framework/api/domain.hpp"
 #include "framework/api/error.hpp"
+#include "framework/config/compose.hpp"
 #include "framework/config/scenario.hpp"
 #include "framework/engine/scene.hpp"
 #include "framework/io/h5md.hpp"

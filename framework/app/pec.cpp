@@ -8,6 +8,7 @@
 #include "framework/api/error.hpp"
 #include "framework/api/integrator.hpp"
 #include "framework/api/registry.hpp"
+#include "framework/config/compose.hpp"
 #include "framework/config/scenario.hpp"
 #include "framework/engine/scene.hpp"
 

@@ -18,6 +18,8 @@
 #include <memory>
 #include <optional>
 #include <vector>
+
+#include "framework/config/compose.hpp"
 #ifdef _OPENMP
 #include <omp.h>
 #endif

@@ -32,11 +32,12 @@ std::string state_problem(const Scene& scene, const State& s, double R_p) {
   }
   // Sorted by x (wrapped, with the images of the first R_p beyond the period),
   // each centre needs comparing only with those less than R_p further on.
+  const Box2 box = d.box();
   const double L = d.periodic_x() ? d.Lx() : 0;
   std::vector<std::pair<double, std::size_t>> by_x;
   by_x.reserve(n);
   for (std::size_t i = 0; i < n; ++i) {
-    const double x = L > 0 ? s.x[i] - L * std::floor(s.x[i] / L) : s.x[i];
+    const double x = box.wrap(0, s.x[i]);
     by_x.emplace_back(x, i);
     if (L > 0 && x < R_p) by_x.emplace_back(x + L, i);
   }

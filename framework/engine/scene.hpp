@@ -6,10 +6,10 @@
 #include <vector>
 
 #include "framework/api/box.hpp"
+#include "framework/api/composition.hpp"
 #include "framework/api/domain.hpp"
 #include "framework/api/state.hpp"
 #include "framework/api/terms.hpp"
-#include "framework/config/compose.hpp"
 #include "framework/engine/neighbors.hpp"
 #include "framework/engine/profile.hpp"
 
