@@ -26,17 +26,16 @@ Schema Medium::fluid_schema() {
   return s;
 }
 
-Medium Medium::from(const Params& material, const Params& fluid) {
-  Medium m;
-  m.R_p = material["R_p"];
-  m.rho_p = material["rho_p"];
-  m.E = material["E"];
-  m.nu = material["nu"];
-  m.gamma = material["gamma"];
-  m.eta_F = fluid["eta_F"];
-  m.T = fluid["T"];
-  m.eps_r = fluid["eps_r"];
-  return m;
-}
+Medium::Medium() : Medium(Params::defaults(material_schema()), Params::defaults(fluid_schema())) {}
+
+Medium::Medium(const Params& material, const Params& fluid)
+    : R_p(material["R_p"]),
+      rho_p(material["rho_p"]),
+      E(material["E"]),
+      nu(material["nu"]),
+      gamma(material["gamma"]),
+      eta_F(fluid["eta_F"]),
+      T(fluid["T"]),
+      eps_r(fluid["eps_r"]) {}
 
 }  // namespace coagulum

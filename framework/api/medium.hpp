@@ -9,17 +9,21 @@ namespace coagulum {
 // The scene-wide constants: the particles' material (`material`) and the liquid
 // (`fluid`). Particles are monodisperse disks with the mass and moment of inertia
 // of spheres (MODEL.md §2).
+// A default-constructed Medium holds the schemas' defaults.
 struct Medium {
-  double R_p = 50e-9;     // m
-  double rho_p = 1050;    // kg m^-3
-  double E = 40e6;        // Pa
-  double nu = 0.2;        // -
-  double gamma = 3e-3;    // J m^-2
-  double eta_F = 1.0e-3;  // Pa s
-  double T = 298.15;      // K
-  double eps_r = 78.5;    // -
+  double R_p;    // m
+  double rho_p;  // kg m^-3
+  double E;      // Pa
+  double nu;     // -
+  double gamma;  // J m^-2
+  double eta_F;  // Pa s
+  double T;      // K
+  double eps_r;  // -
 
-  static Medium from(const Params& material, const Params& fluid);
+  Medium();
+  // From the validated `material` and `fluid` sections.
+  Medium(const Params& material, const Params& fluid);
+  static Medium from(const Params& material, const Params& fluid) { return {material, fluid}; }
   static Schema material_schema();
   static Schema fluid_schema();
 
