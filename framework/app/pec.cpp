@@ -7,7 +7,6 @@
 
 #include "framework/api/error.hpp"
 #include "framework/api/integrator.hpp"
-#include "framework/api/registry.hpp"
 #include "framework/config/compose.hpp"
 #include "framework/config/scenario.hpp"
 #include "framework/engine/scene.hpp"
@@ -51,9 +50,9 @@ Trial collide(const Scenario& base, double Pe, const PecOptions& opt) {
   if (!(Pe > 0)) throw Error(fmt::format("pec: a trial needs Pe > 0, got {}", Pe));
   Scenario sc = base;  // the trial's own scenario: domain.Pe = Pe
   sc.domain.set("Pe", Pe);
-  const auto scene = Scene::build(compose(sc));
-  auto integrator =
-      Registry::global().make<Integrator>(sc.integrator_kind, sc.integrator, sc.medium);
+  Composition parts = compose(sc);
+  std::unique_ptr<Integrator> integrator = std::move(parts.integrator);
+  const auto scene = Scene::build(std::move(parts));
   if (scene->state.size() != 2)
     throw Error(fmt::format("pec: the domain placed {} particles, not 2", scene->state.size()));
   const Medium& m = sc.medium;

@@ -28,7 +28,6 @@
 #include "framework/api/domain.hpp"
 #include "framework/api/error.hpp"
 #include "framework/api/integrator.hpp"
-#include "framework/api/registry.hpp"
 #include "framework/app/analyze.hpp"
 #include "framework/app/console.hpp"
 #include "framework/app/resume.hpp"
@@ -101,9 +100,10 @@ RunResult run_in(const Scenario& sc, const RunOptions& opt) {
   LogScope log((dir / "run.log").string(), opt.resume);
   SignalScope signals(opt.handle_signals);
 
-  auto scene = Scene::build(compose(sc), !opt.resume);
-  auto integrator =
-      Registry::global().make<Integrator>(sc.integrator_kind, sc.integrator, sc.medium);
+  // The scenario's plug-ins, built once: the integrator, and the scene of the rest.
+  Composition parts = compose(sc);
+  std::unique_ptr<Integrator> integrator = std::move(parts.integrator);
+  auto scene = Scene::build(std::move(parts), !opt.resume);
   const std::string scenario_yaml = sc.resolved_yaml;
   const std::size_t n_samples = sample_count(sc);
   const auto checkpoint_every = static_cast<std::size_t>(sc.run["checkpoint_every"]);
