@@ -3,7 +3,7 @@
 // plug-in is generated from this table: the PluginKind enumerators, KindOf
 // (the kind of an API base class), kind_name, where a scenario names a
 // plug-in of the kind, and the storage and dispatch of a Composition
-// (framework/config/compose.hpp). A new kind is a new row here plus its API
+// (framework/api/composition.hpp). A new kind is a new row here plus its API
 // base class (and, for a kind the scenario names in a section of its own
 // rather than under `interactions`, the parsing of that section); what the
 // engine does with its plug-ins is then the only other code to write.
