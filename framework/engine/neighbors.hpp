@@ -40,10 +40,20 @@ class NeighborList {
   void ensure(double t, const Points& p, std::size_t n) {
     if (stale(t, p, n)) build(t, p, n);
   }
-  // The same for a 2D state (x and y arrays).
-  bool stale(const State& s) const requires(D == 2) { return stale(s.t, points(s), s.size()); }
-  void build(const State& s) requires(D == 2) { build(s.t, points(s), s.size()); }
-  void ensure(const State& s) requires(D == 2) { ensure(s.t, points(s), s.size()); }
+  // The same for a 2D state (x and y arrays). Member templates, so that an
+  // explicit instantiation for another D does not instantiate them.
+  template <int E = D>
+  requires(E == 2) bool stale(const State& s) const {
+    return stale(s.t, Points{s.x.data(), s.y.data()}, s.size());
+  }
+  template <int E = D>
+  requires(E == 2) void build(const State& s) {
+    build(s.t, Points{s.x.data(), s.y.data()}, s.size());
+  }
+  template <int E = D>
+  requires(E == 2) void ensure(const State& s) {
+    ensure(s.t, Points{s.x.data(), s.y.data()}, s.size());
+  }
 
   // Pairs (i < j) within r_cut + skin at the last build, as CSR rows.
   std::size_t rows() const { return start_.empty() ? 0 : start_.size() - 1; }
@@ -56,8 +66,6 @@ class NeighborList {
   std::uint64_t builds() const { return builds_; }
 
  private:
-  static Points points(const State& s) requires(D == 2) { return {s.x.data(), s.y.data()}; }
-
   double r_cut_ = 0, skin_ = 0, G_ = 0, t0_ = 0, r_near_ = 0;
   Box<D> box_;
   std::vector<std::uint32_t> near_, near_row_;
