@@ -30,6 +30,7 @@
 #include "framework/api/integrator.hpp"
 #include "framework/api/numerics.hpp"
 #include "framework/api/registry.hpp"
+#include "framework/app/initial.hpp"
 #include "framework/config/compose.hpp"
 #include "framework/config/scenario.hpp"
 #include "framework/engine/neighbors.hpp"
@@ -370,7 +371,7 @@ int main(int argc, char** argv) {
       std::vector<std::string> all = sets;
       all.insert(all.end(), warm_sets.begin(), warm_sets.end());
       const Scenario wsc = warm_sets.empty() ? sc : load_scenario(file, all);
-      auto wscene = Scene::build(compose(wsc));
+      auto wscene = build_scene(wsc, compose(wsc));
       auto integ =
           Registry::global().make<Integrator>(wsc.integrator_kind, wsc.integrator, wsc.medium);
       const double dt = wsc.integrator.has("dt") ? wsc.integrator["dt"] : 1e-10;

@@ -73,7 +73,37 @@ class ShearCell2d final : public Domain {
 
   // Random sequential addition on the cell grid, no two surfaces closer than
   // min_gap, none closer to a wall than min_gap.
-  void initialize(State& s, std::uint64_t seed) const override {
+  void initialize(State& s, std::uint64_t seed) const override { place(s, 0, seed); }
+  // The same around the first `fixed` particles of s, which stay.
+  void initialize_around(State& s, std::size_t fixed, std::uint64_t seed) const override {
+    if (fixed > count())
+      throw Error(fmt::format("{} particles given beforehand, more than the {} of the domain",
+                              fixed, count()));
+    place(s, fixed, seed);
+  }
+  std::size_t particle_count() const override { return count(); }
+  double min_gap() const override { return min_gap_; }
+  // Periodic in x, walls at y = 0 and y = H.
+  Box2 box() const override { return Box2{}.with_period(0, L_).with_walls(1, 0.0, H_); }
+  std::vector<Wall> walls() const override {
+    return {{0.0, +1, 0.0}, {H_, -1, G_ * (H_ - 2 * m_.R_p)}};
+  }
+  void fluid_velocity(double, double y, double& ux, double& uy) const override {
+    ux = G_ * (y - m_.R_p);
+    uy = 0;
+  }
+  double fluid_rotation() const override { return -0.5 * G_; }
+  double shear_rate() const override { return G_; }
+  bool linear_shear_flow(double& u0) const override {
+    u0 = -G_ * m_.R_p;
+    return true;
+  }
+  double area() const override { return L_ * H_; }
+
+ private:
+  // Random sequential addition of particles fixed..count() around the first
+  // `fixed` of s. With fixed = 0 it is the placement of a fresh scene.
+  void place(State& s, std::size_t fixed, std::uint64_t seed) const {
     const std::size_t n = count();
     const double R = m_.R_p, d_min = 2 * R + min_gap_;
     const double y_lo = R + min_gap_, y_hi = H_ - R - min_gap_;
@@ -85,16 +115,33 @@ class ShearCell2d final : public Domain {
     std::vector<std::vector<std::uint32_t>> cells(grid.cells());
     std::mt19937_64 rng(seed);
     std::uniform_real_distribution<double> ux(0, L_), uy(y_lo, y_hi);
-    s.resize(n);
+    if (fixed == 0) {
+      s.resize(n);
+    } else {
+      const State given = s;
+      s.resize(n);
+      for (std::size_t k = 0; k < fixed; ++k) {
+        const auto i = static_cast<Eigen::Index>(k);
+        s.x[i] = given.x[i];
+        s.y[i] = given.y[i];
+        s.vx[i] = given.vx[i];
+        s.vy[i] = given.vy[i];
+        s.omega[i] = given.omega[i];
+        cells[grid.cell_of({s.x[i], s.y[i]})].push_back(static_cast<std::uint32_t>(k));
+      }
+    }
     s.t = 0;
     const std::uint64_t max_attempts = 2000 * static_cast<std::uint64_t>(n) + 100000;
     std::uint64_t attempts = 0;
-    for (std::size_t k = 0; k < n;) {
+    for (std::size_t k = fixed; k < n;) {
       if (++attempts > max_attempts)
         throw Error(fmt::format(
-            "random placement reached only phi = {:.4f} ({} of {} particles) after {} attempts; "
-            "phi = {:g} is beyond what random sequential addition reaches here (about 0.5)",
-            k * pi * R * R / (L_ * H_), k, n, max_attempts, phi_));
+            "random placement reached only phi = {:.4f} ({} of {} particles{}) after {} "
+            "attempts; phi = {:g} is beyond what random sequential addition reaches here "
+            "(about 0.5{})",
+            k * pi * R * R / (L_ * H_), k, n,
+            fixed ? fmt::format(", {} of them given beforehand", fixed) : "", max_attempts, phi_,
+            fixed ? ", less around seed aggregates" : ""));
       const double x = ux(rng), y = uy(rng);
       const std::size_t c = grid.cell_of({x, y});
       bool ok = true;
@@ -114,24 +161,6 @@ class ShearCell2d final : public Domain {
       ++k;
     }
   }
-  // Periodic in x, walls at y = 0 and y = H.
-  Box2 box() const override { return Box2{}.with_period(0, L_).with_walls(1, 0.0, H_); }
-  std::vector<Wall> walls() const override {
-    return {{0.0, +1, 0.0}, {H_, -1, G_ * (H_ - 2 * m_.R_p)}};
-  }
-  void fluid_velocity(double, double y, double& ux, double& uy) const override {
-    ux = G_ * (y - m_.R_p);
-    uy = 0;
-  }
-  double fluid_rotation() const override { return -0.5 * G_; }
-  double shear_rate() const override { return G_; }
-  bool linear_shear_flow(double& u0) const override {
-    u0 = -G_ * m_.R_p;
-    return true;
-  }
-  double area() const override { return L_ * H_; }
-
- private:
   double L_, H_, phi_, G_, min_gap_;
   std::size_t n_ = 0;
   Medium m_;

@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "framework/api/box.hpp"
+#include "framework/api/error.hpp"
 #include "framework/api/medium.hpp"
 #include "framework/api/state.hpp"
 
@@ -22,6 +23,18 @@ class Domain {
  public:
   virtual ~Domain() = default;
   virtual void initialize(State& s, std::uint64_t seed) const = 0;
+  // Random placement around particles given beforehand (seed aggregates): s
+  // holds `fixed` particles, which stay first and unchanged; the domain adds
+  // the rest of its initial state by the rules of initialize, keeping them off
+  // the fixed ones by the same least gap. Domains that cannot do so say so.
+  virtual void initialize_around(State& /*s*/, std::size_t /*fixed*/,
+                                 std::uint64_t /*seed*/) const {
+    throw Error("this domain cannot place particles around seed aggregates");
+  }
+  // How many particles initialize places (0 when the domain fixes no count),
+  // and the least surface gap it keeps between particles and from the walls (m).
+  virtual std::size_t particle_count() const { return 0; }
+  virtual double min_gap() const { return 0; }
   // The box (box.hpp): which axes are periodic and with what period, which
   // bounded by walls. Unbounded unless overridden.
   virtual Box2 box() const { return {}; }

@@ -30,6 +30,7 @@
 #include "framework/api/integrator.hpp"
 #include "framework/app/analyze.hpp"
 #include "framework/app/console.hpp"
+#include "framework/app/initial.hpp"
 #include "framework/app/resume.hpp"
 #include "framework/app/run_directory.hpp"
 #include "framework/app/state_check.hpp"
@@ -103,7 +104,7 @@ RunResult run_in(const Scenario& sc, const RunOptions& opt) {
   // The scenario's plug-ins, built once: the integrator, and the scene of the rest.
   Composition parts = compose(sc);
   std::unique_ptr<Integrator> integrator = std::move(parts.integrator);
-  auto scene = Scene::build(std::move(parts), !opt.resume);
+  auto scene = build_scene(sc, std::move(parts), !opt.resume);
   const std::string scenario_yaml = sc.resolved_yaml;
   const std::size_t n_samples = sample_count(sc);
   const auto checkpoint_every = static_cast<std::size_t>(sc.run["checkpoint_every"]);

@@ -82,6 +82,49 @@ Schema integrator_section_schema() {
   return s;
 }
 
+Schema initial_schema(const std::string& kind) {
+  Schema s;
+  s.strings = {{"kind",
+                {"random", "file", "seeded"},
+                "random",
+                "how the scene starts: the domain's random placement, a given configuration, or "
+                "random placement around seed aggregates"}};
+  auto count = [](std::string name, double def, double min, std::string doc) {
+    ParamSpec p = ranged(std::move(name), "-", def, min, 1e9, std::move(doc));
+    p.integer = true;
+    return p;
+  };
+  if (kind == "file") {
+    s.strings.push_back({"file",
+                         {},
+                         std::nullopt,
+                         "an H5MD trajectory of coagulum (.h5) or a CSV of positions (.csv); "
+                         "relative to the scenario's directory"});
+    s.strings.push_back({"velocities",
+                         {"fluid", "file"},
+                         "fluid",
+                         "velocities and spins: the fluid's at each centre, or the file's"});
+    ParamSpec frame = ranged("frame", "-", -1, -1e15, 1e15,
+                             "the H5MD frame to start from; negative counts from the end (-1: "
+                             "the last)");
+    frame.integer = true;
+    s.params = {frame, optional_ranged("min_gap", "m", 0, std::numeric_limits<double>::infinity(),
+                                       "least surface gap between particles not in contact and "
+                                       "from a wall (default: the domain's min_gap)")};
+  } else if (kind == "seeded") {
+    s.params = {count("doublets", 0, 0, "seed aggregates of two particles"),
+                count("triplets", 0, 0, "seed aggregates of three particles"),
+                count("clusters", 0, 0, "seed aggregates of cluster_size particles"),
+                count("cluster_size", 4, 2, "particles in each of the clusters")};
+    s.strings.push_back({"shape",
+                         {"compact", "chain"},
+                         "compact",
+                         "shape of the triplets and clusters: closest packed, or a straight "
+                         "row"});
+  }
+  return s;
+}
+
 Schema numerics_schema() {
   Schema s;
   ParamSpec table = ranged("pair_table", "intervals", 256, 0, 65536,
@@ -387,6 +430,60 @@ std::string name_problem(const std::string& name) {
   return {};
 }
 
+// The `initial` section (MODEL.md §10), when the scenario has one: the keys of
+// its kind, and a file looked for beside the scenario, then in the working
+// directory, recorded by its absolute path.
+void parse_initial(Validator& v, const YAML::Node& root, const std::string& source, Scenario& sc,
+                   YAML::Node& res) {
+  const YAML::Node node = root["initial"];
+  if (!node.IsDefined()) return;
+  std::string kind = "random";
+  if (node.IsMap() && node["kind"].IsDefined() && node["kind"].IsScalar())
+    kind = node["kind"].Scalar();
+  if (kind != "random" && kind != "file" && kind != "seeded") kind = "random";  // reported below
+  res["initial"] = YAML::Node(YAML::NodeType::Map);
+  sc.initial = v.section(node, "initial", initial_schema(kind), res["initial"]);
+  if (!sc.initial.has_str("kind")) return;
+  res["initial"]["kind"] = sc.initial.str("kind");
+  if (kind == "seeded" && v.errors().empty() &&
+      sc.initial["doublets"] + sc.initial["triplets"] + sc.initial["clusters"] == 0)
+    v.error(node, "initial",
+            "kind seeded asks for no seed aggregates: give initial.doublets, initial.triplets "
+            "or initial.clusters (or kind random)");
+  if (kind != "file" || !sc.initial.has_str("file")) return;
+  namespace fs = std::filesystem;
+  const YAML::Node at = node["file"];
+  const fs::path name = sc.initial.str("file");
+  std::error_code ec;
+  std::vector<std::string> tried;
+  if (name.is_relative() && fs::is_regular_file(source, ec))
+    tried.push_back((fs::absolute(source, ec).parent_path() / name).lexically_normal().string());
+  if (const auto p = fs::absolute(name, ec).lexically_normal().string();
+      std::find(tried.begin(), tried.end(), p) == tried.end())
+    tried.push_back(p);
+  const auto found = std::find_if(tried.begin(), tried.end(),
+                                  [&](const std::string& p) { return fs::exists(p, ec); });
+  const std::string ext = name.extension().string();
+  if (name.empty())
+    v.error(at, "initial.file", "expected a file name, got an empty string");
+  else if (found == tried.end())
+    v.error(at, "initial.file",
+            fmt::format("no such file '{}' (looked for {})", name.string(), join(tried)));
+  else if (fs::is_directory(*found, ec))
+    v.error(at, "initial.file", fmt::format("'{}' is a directory, not a file", *found));
+  else if (ext != ".h5" && ext != ".hdf5" && ext != ".h5md" && ext != ".csv")
+    v.error(at, "initial.file",
+            fmt::format("'{}': expected an H5MD trajectory (.h5, .hdf5, .h5md) or a CSV file "
+                        "(.csv), by its extension",
+                        name.string()));
+  else {
+    sc.initial.set_str("file", *found);
+    res["initial"]["file"] = *found;
+  }
+  if (ext == ".csv" && node.IsMap() && node["frame"].IsDefined())
+    v.error(node["frame"], "initial.frame", "a CSV file holds one configuration: no frame to pick");
+}
+
 }  // namespace
 
 const char* builtin_scenario_text() {
@@ -470,9 +567,9 @@ Scenario parse_scenario(const std::string& text, const std::string& source,
   sc.source = source;
   YAML::Node res(YAML::NodeType::Map);
 
-  const std::set<std::string> sections = {"scenario", "seed",         "material",   "fluid",
-                                          "domain",   "interactions", "integrator", "run",
-                                          "plugins",  "analysis",     "numerics"};
+  const std::set<std::string> sections = {"scenario", "seed",         "material", "fluid",
+                                          "domain",   "interactions", "initial",  "integrator",
+                                          "run",      "plugins",      "analysis", "numerics"};
   std::map<std::string, YAML::Mark> top_keys;
   for (const auto& kv : root) {
     const auto name = v.key(kv.first, "", top_keys);
@@ -481,7 +578,8 @@ Scenario parse_scenario(const std::string& text, const std::string& source,
     if (!sections.count(key))
       v.error(kv.first, key,
               fmt::format("unknown section '{}'; expected one of: scenario, seed, material, fluid, "
-                          "domain, interactions, integrator, run, plugins, analysis, numerics",
+                          "domain, interactions, initial, integrator, run, plugins, analysis, "
+                          "numerics",
                           key));
   }
 
@@ -685,6 +783,8 @@ Scenario parse_scenario(const std::string& text, const std::string& source,
 
   res["numerics"] = YAML::Node(YAML::NodeType::Map);
   sc.numerics = v.section(root["numerics"], "numerics", numerics_schema(), res["numerics"]);
+
+  parse_initial(v, root, source, sc, res);
 
   // Composing builds every plug-in, so that the checks their constructors make
   // are reported at the place that configures each.

@@ -24,8 +24,13 @@ struct Scenario {
   std::string integrator_kind;
   Params integrator;
   Params run;
-  Params analysis;                            // the kinetic analysis (MODEL.md §4)
-  Params numerics;                            // how the forces are evaluated
+  Params analysis;  // the kinetic analysis (MODEL.md §4)
+  Params numerics;  // how the forces are evaluated
+  // How the scene starts (MODEL.md §10): initial.kind random (the domain's
+  // placement), file (a given configuration; initial.file an absolute path)
+  // or seeded (random placement around seed aggregates). Empty when the
+  // scenario has no `initial` section: then random.
+  Params initial;
   std::vector<std::string> plugin_libraries;  // as resolved paths
   // The whole scenario with defaults filled in, as YAML text (doubles to 17
   // digits): itself a valid scenario that loads to this one. YAML::Load gives
@@ -59,6 +64,8 @@ const char* builtin_scenario_text();
 Schema run_schema();
 Schema analysis_schema();
 Schema numerics_schema();
+// The keys of the `initial` section for one initial.kind (random, file, seeded).
+Schema initial_schema(const std::string& kind);
 // The `integrator` section's own key, `kind` (the integrator plug-in's keys
 // follow it), with the integrator a scenario that leaves the section out runs.
 Schema integrator_section_schema();
