@@ -35,6 +35,7 @@ class Rk4 final : public Integrator {
   void advance_to(Scene& scene, double t_target) override {
     State& s = scene.state;
     if (!(t_target > s.t)) return;
+    if (scene.thermal()) throw Error("rk (rk4): " + noise_refusal());
     guard_.start(scene);
     const double t0 = s.t;
     const double steps = std::ceil((t_target - t0) / dt_ - 1e-6);

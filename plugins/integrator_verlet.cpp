@@ -10,6 +10,14 @@
 // v <- u + (v - u) exp(-dt c_v/m), the rotation towards the fluid's,
 // w <- w_F + (w - w_F) exp(-dt c_w/I); the step is then limited only by the
 // stiffness of the forces.
+//
+// With thermal noise (brownian) the relax step is the exact Ornstein-Uhlenbeck
+// step (kick-drift-OU-drift-kick, the BAOAB splitting):
+// v <- u + (v - u) c + sqrt((1 - c^2) kT/m) xi, c = exp(-dt c_v/m), and the
+// spin likewise with c_w and I, xi standard normals of the step (the
+// integrator's step counter, restored from a checkpoint) and the particle.
+// The noise belongs to the drag the scene has: without fluid_torque (c_w = 0)
+// the spin receives none. drag: explicit cannot take noise.
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -42,6 +50,7 @@ class Verlet final : public Integrator {
   void advance_to(Scene& scene, double t_target) override {
     State& s = scene.state;
     if (t_target <= s.t) return;
+    if (scene.thermal() && !exact_drag_) throw Error("verlet: " + noise_refusal());
     // Before any evaluation: the forces this scheme kicks with leave out the
     // drag it integrates itself (a restored run's saved forces were made so).
     if (scene.exact_drag() != exact_drag_) scene.set_exact_drag(exact_drag_);
@@ -65,7 +74,7 @@ class Verlet final : public Integrator {
       kick(s, h);
       if (exact_drag_) {
         drift(s, h);
-        relax(scene, dt);
+        relax(scene, dt, steps_);
         drift(s, h);
       } else {
         drift(s, dt);
@@ -86,6 +95,10 @@ class Verlet final : public Integrator {
     }
   }
   std::uint64_t steps() const override { return steps_; }
+  std::string noise_refusal() const override {
+    return exact_drag_ ? std::string()
+                       : "drag: explicit has no stochastic step; set integrator.drag: exact";
+  }
 
   // [primed, N, H, fx(N), fy(N), torque(N), rate(H)]: the forces and history
   // rates of the last evaluation, which the next step's first half-kick uses.
@@ -148,8 +161,10 @@ class Verlet final : public Integrator {
       y[i] += dt * vy[i];
     }
   }
-  // The drag alone over dt, exactly, at the particles' current positions.
-  void relax(Scene& scene, double dt) const {
+  // The drag alone over dt, exactly, at the particles' current positions;
+  // with thermal noise, the Ornstein-Uhlenbeck step with the normals of `step`.
+  void relax(Scene& scene, double dt, std::uint64_t step) const {
+    if (scene.thermal()) return relax_thermal(scene, dt, step);
     const Scene::LinearDrag d = scene.linear_drag();
     const double ev = std::exp(-dt * d.c_v / m_), ew = std::exp(-dt * d.c_w / I_);
     const Domain& dom = scene.domain();
@@ -166,6 +181,36 @@ class Verlet final : public Integrator {
       s.vx[i] = ux + (s.vx[i] - ux) * ev;
       s.vy[i] = uy + (s.vy[i] - uy) * ev;
       s.omega[i] = w_F + (s.omega[i] - w_F) * ew;
+    }
+  }
+  // The exact Ornstein-Uhlenbeck step over dt: the relaxation of relax() plus
+  // the thermal kick whose variance (1 - c^2) kT/m keeps the velocity
+  // relative to the flow at kT/m per component (and the spin likewise).
+  void relax_thermal(Scene& scene, double dt, std::uint64_t step) const {
+    const ThermalNoise& noise = *scene.thermal();
+    const Scene::LinearDrag d = scene.linear_drag();
+    if (!(d.c_v > 0))
+      throw Error("verlet: thermal noise needs the translational drag (stokes_drag) it belongs to");
+    const double ev = std::exp(-dt * d.c_v / m_), ew = std::exp(-dt * d.c_w / I_);
+    const double kT = noise.kT();
+    const double sv = std::sqrt(-std::expm1(-2 * dt * d.c_v / m_) * kT / m_);
+    const double sw = std::sqrt(-std::expm1(-2 * dt * d.c_w / I_) * kT / I_);
+    const Domain& dom = scene.domain();
+    const double w_F = dom.fluid_rotation();
+    State& s = scene.state;
+    double u0 = 0;
+    const bool linear = dom.linear_shear_flow(u0);
+    const double G = dom.shear_rate();
+    const std::size_t n = s.size();
+#pragma omp parallel for schedule(static) if (kParallel <= n && linear)
+    for (std::size_t i = 0; i < n; ++i) {
+      double ux = G * s.y[i] + u0, uy = 0;
+      if (!linear) dom.fluid_velocity(s.x[i], s.y[i], ux, uy);
+      double xi[3];
+      noise.normals(step, static_cast<std::uint32_t>(i), xi, 3);
+      s.vx[i] = ux + (s.vx[i] - ux) * ev + sv * xi[0];
+      s.vy[i] = uy + (s.vy[i] - uy) * ev + sv * xi[1];
+      s.omega[i] = w_F + (s.omega[i] - w_F) * ew + sw * xi[2];
     }
   }
   void prime(Scene& scene) {

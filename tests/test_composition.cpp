@@ -49,7 +49,7 @@ interactions:
   static_assert(KindOf<Base>::count == KindCount::count_);
 COAGULUM_PLUGIN_KINDS(COAGULUM_TEST_KIND_OF)
 #undef COAGULUM_TEST_KIND_OF
-static_assert(std::size(kAllPluginKinds) == 7);
+static_assert(std::size(kAllPluginKinds) == 8);
 
 TEST_CASE("kinds: every kind has a name and a noun and a place in the scenario of its own") {
   std::set<std::string> names, nouns;

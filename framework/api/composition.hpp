@@ -33,7 +33,7 @@ struct Composition {
   int pair_table = 0;      // numerics.pair_table (0: the pair force is evaluated analytically)
 
   // One member per row of the kind table (framework/api/kinds.hpp):
-  // normal_terms, contact_model, contact_terms, wall_terms, particle_terms,
+  // normal_terms, contact_model, contact_terms, wall_terms, particle_terms, thermal_noise,
   // domain, integrator.
 #define COAGULUM_KIND_MEMBER(Base, kind_, name_, noun_, section_, count_, slot_) \
   KindSlot<Base> slot_;

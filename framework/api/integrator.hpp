@@ -17,6 +17,14 @@ class Integrator {
   virtual void advance_to(Scene& scene, double t_target) = 0;
   virtual std::uint64_t steps() const = 0;  // accepted steps so far
 
+  // Whether the integrator takes a scene's thermal noise (a `brownian`
+  // plug-in): empty when it does, otherwise why not, with what to use
+  // instead. The composition refuses a scene with noise and an integrator
+  // that cannot take it.
+  virtual std::string noise_refusal() const {
+    return "it has no stochastic step; use integrator verlet with drag: exact";
+  }
+
   // Checkpoints: what the integrator carries from one call to the next beyond
   // the scene (cached forces, say), so that a restored run continues exactly as
   // the uninterrupted one would. The default saves nothing and restores

@@ -29,6 +29,7 @@
   X(WallTerm, wall, "wall", "wall term", "interactions", many, wall_terms)                      \
   X(ParticleTerm, particle, "particle (fluid)", "particle term", "interactions", many,          \
     particle_terms)                                                                             \
+  X(ThermalNoise, noise, "thermal noise", "thermal noise", "interactions", one, thermal_noise)  \
   X(Domain, domain, "domain", "domain", "domain", one, domain)                                  \
   X(Integrator, integrator, "integrator", "integrator", "integrator", one, integrator)
 

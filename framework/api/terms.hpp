@@ -7,6 +7,7 @@
 // a normal force F > 0 is repulsive. In a pair (i, j), n is the unit vector from
 // i to j and t = (-n_y, n_x).
 #include <cstddef>
+#include <cstdint>
 #include <memory>
 #include <string>
 
@@ -140,6 +141,24 @@ class ParticleTerm {
   // the drag exactly.
   virtual double translational_coefficient() const { return 0; }
   virtual double rotational_coefficient() const { return 0; }
+};
+
+// Thermal noise (brownian): the random forces and torques that
+// fluctuation-dissipation ties to the scene's linear drag (MODEL.md §9). The
+// plug-in supplies the temperature and the random numbers; an integrator that
+// integrates the drag exactly (verlet with drag: exact) turns them into the
+// exact Ornstein-Uhlenbeck step of the velocities and spins, with the drag
+// coefficients of the scene's particle terms.
+class ThermalNoise {
+ public:
+  virtual ~ThermalNoise() = default;
+  virtual double kT() const = 0;  // J
+  // Keys the random stream from the scenario's seed; called once, before any normals().
+  virtual void set_seed(std::uint64_t seed) = 0;
+  // n independent standard normals (n <= 1024) for one particle at one step
+  // into out: a pure function of (seed, step, particle), so that a run is the
+  // same at any thread count and after a resume.
+  virtual void normals(std::uint64_t step, std::uint32_t particle, double* out, int n) const = 0;
 };
 
 }  // namespace coagulum

@@ -7,6 +7,7 @@
 
 #include "framework/api/error.hpp"
 #include "framework/api/integrator.hpp"
+#include "framework/api/registry.hpp"
 #include "framework/config/compose.hpp"
 #include "framework/config/scenario.hpp"
 #include "framework/engine/scene.hpp"
@@ -20,6 +21,12 @@ void require_two_particle_test(const Scenario& sc) {
     throw Error(
         fmt::format("{}: pec needs the two-particle test (domain.kind: free), not domain '{}'",
                     sc.source, sc.domain_kind));
+  for (const auto& [name, params] : sc.interactions)
+    if (Registry::global().find(name)->kind == PluginKind::noise)
+      throw Error(fmt::format(
+          "{}: interactions.{}: pec bisects deterministic two-body trials, which thermal noise "
+          "would randomise; leave {} out of the two-particle test",
+          sc.source, name, name));
 }
 
 }  // namespace

@@ -3,9 +3,43 @@
 #include <fmt/format.h>
 
 #include "framework/api/error.hpp"
+#include "framework/api/registry.hpp"
 #include "framework/config/scenario.hpp"
 
 namespace coagulum {
+namespace {
+
+// Thermal noise needs the drag it is tied to (fluctuation-dissipation) and an
+// integrator with a stochastic step.
+void check_noise(const Scenario& sc, const Composition& c, const ComposeFailure& failed) {
+  std::size_t k = 0;
+  while (k < sc.interactions.size() &&
+         Registry::global().find(sc.interactions[k].first)->kind != PluginKind::noise)
+    ++k;
+  const std::string name = k < sc.interactions.size() ? sc.interactions[k].first : "brownian";
+  auto fail = [&](const std::string& path, std::size_t at, const std::string& why) {
+    try {
+      throw Error(why);
+    } catch (const std::exception& e) {
+      failed(path, at, e);
+    }
+  };
+  double c_v = 0;
+  for (const auto& t : c.particle_terms) c_v += t->translational_coefficient();
+  if (!(c_v > 0))
+    fail("interactions." + name, k,
+         "thermal noise needs the translational drag it belongs to (fluctuation-dissipation): "
+         "add stokes_drag to the interactions");
+  if (c.integrator) {
+    const std::string why = c.integrator->noise_refusal();
+    if (!why.empty())
+      fail("integrator", kNotAnInteraction,
+           fmt::format("integrator '{}' cannot integrate the thermal noise of interactions.{}: {}",
+                       sc.integrator_kind, name, why));
+  }
+}
+
+}  // namespace
 
 Composition compose(const Scenario& sc, const ComposeFailure& failed) {
   Composition c;
@@ -25,6 +59,7 @@ Composition compose(const Scenario& sc, const ComposeFailure& failed) {
         "interactions." + sc.interactions[k].first, k);
   add(sc.domain_kind, sc.domain, "domain", kNotAnInteraction);
   add(sc.integrator_kind, sc.integrator, "integrator", kNotAnInteraction);
+  if (c.thermal_noise) check_noise(sc, c, failed);
   return c;
 }
 

@@ -67,6 +67,8 @@ std::unique_ptr<Scene> Scene::build(Composition c, bool place) {
   auto scene = std::make_unique<Scene>(c.medium, std::move(c.domain), std::move(profile),
                                        std::move(c.contact_terms), std::move(c.wall_terms),
                                        std::move(c.particle_terms));
+  scene->thermal_ = std::move(c.thermal_noise);
+  if (scene->thermal_) scene->thermal_->set_seed(c.seed);
   if (place) {
     try {
       scene->domain().initialize(scene->state, c.seed);

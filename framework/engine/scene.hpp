@@ -43,6 +43,8 @@ class Scene {
     return particle_terms_;
   }
   const std::vector<std::unique_ptr<WallTerm>>& wall_terms() const { return wall_terms_; }
+  // The scene's thermal noise (brownian), or null when it has none.
+  const ThermalNoise* thermal() const { return thermal_.get(); }
 
   // The linear drag of the particle terms (stokes_drag, fluid_torque): summed
   // coefficients c_v (N s m^-1) and c_w (N m s) of F = c_v (u - v) and
@@ -126,6 +128,7 @@ class Scene {
   std::vector<int> history_offsets_;  // per contact term
   std::vector<std::unique_ptr<WallTerm>> wall_terms_;
   std::vector<std::unique_ptr<ParticleTerm>> particle_terms_;
+  std::unique_ptr<ThermalNoise> thermal_;
   // The particle terms compute evaluates (in exact-drag mode, those that
   // report no drag coefficient), in the scenario's order.
   std::vector<const ParticleTerm*> force_particle_terms_;

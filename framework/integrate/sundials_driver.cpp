@@ -345,7 +345,8 @@ std::vector<ParamSpec> adaptive_params(double rtol, double atol) {
 }
 
 AdaptiveIntegrator::AdaptiveIntegrator(std::string name, const Params& p,
-                                       const AdaptiveMethod& method) {
+                                       const AdaptiveMethod& method)
+    : name_(name) {
   switch (method.solver) {
     case AdaptiveMethod::Solver::cvode_adams:
       driver_ = std::make_unique<CvodeAdams>(std::move(name), p, method.max_order);
@@ -360,6 +361,7 @@ AdaptiveIntegrator::AdaptiveIntegrator(std::string name, const Params& p,
 AdaptiveIntegrator::~AdaptiveIntegrator() = default;
 
 void AdaptiveIntegrator::advance_to(Scene& scene, double t_target) {
+  if (scene.thermal()) throw Error(name_ + ": " + noise_refusal());
   driver_->advance_to(scene, t_target);
 }
 

@@ -67,9 +67,14 @@ class AdaptiveIntegrator final : public Integrator {
   void advance_to(Scene& scene, double t_target) override;
   std::uint64_t steps() const override;
   void restore_state(const std::vector<double>& data, std::uint64_t steps) override;
+  std::string noise_refusal() const override {
+    return "an adaptive ODE solver needs a smooth right-hand side, which thermal noise is not; "
+           "use integrator verlet with drag: exact";
+  }
 
  private:
   std::unique_ptr<SundialsDriver> driver_;
+  std::string name_;
 };
 
 }  // namespace coagulum::ode
