@@ -375,10 +375,11 @@ TEST_CASE("brownian: refused without stokes_drag and by integrators that cannot 
        "integrator 'adams' cannot integrate the thermal noise of "
        "interactions.brownian: an adaptive ODE solver"},
   };
-  for (const auto& [integrator, why] : refused) {
+  for (const auto& r : refused) {
+    const std::string integrator = r.first, why = r.second;
     CAPTURE(integrator);
-    CHECK_THROWS_WITH_AS(parse_scenario(cell(0, integrator), "<refused>"), doctest::Contains(why),
-                         Error);
+    CHECK_THROWS_WITH_AS(parse_scenario(cell(0, integrator), "<refused>"),
+                         doctest::Contains(why.c_str()), Error);
   }
   // An integrator built apart from the scenario refuses the scene when stepping.
   const Scenario sc = parse_scenario(cell(0), "<brownian>");
