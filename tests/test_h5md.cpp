@@ -242,11 +242,11 @@ assert list(f['h5md'].attrs['version']) == [1, 1]
 assert f['h5md/creator'].attrs['name'] == 'coagulum'
 assert f['h5md/author'].attrs['name'] == 'test'
 box = f['particles/all/box']
-assert box.attrs['dimension'] == 2
-assert list(box.attrs['boundary']) == ['periodic', 'none']
-assert np.allclose(box['edges'][()], [1.5e-6, 0.75e-6], rtol=0, atol=0)
+assert box.attrs['dimension'] == 3
+assert list(box.attrs['boundary']) == ['periodic', 'none', 'none']
+assert (box['edges/value'][:, :2, :2] == np.diag([1.5e-6, 0.75e-6])).all()
 pos = f['particles/all/position']
-assert pos['value'].shape == (3, 7, 2) and pos['value'].dtype == np.float64
+assert pos['value'].shape == (3, 7, 3) and pos['value'].dtype == np.float64
 assert pos['step'].dtype == np.int64 and list(pos['step'][()]) == [0, 10, 20]
 assert pos['time'][2] == 2e-9
 assert (pos['value'][:, :, 0] >= 0).all() and (pos['value'][:, :, 0] < 1.5e-6).all()

@@ -190,7 +190,15 @@ State read_initial_configuration(const Scenario& sc, const Scene& scene) {
                                         : std::string("unbounded")));
       s.resize(r.particles());
       r.positions(static_cast<std::size_t>(f), s.x, s.y);
-      if (take_velocities) r.velocities(static_cast<std::size_t>(f), s.vx, s.vy);
+      if (take_velocities) {
+        r.velocities(static_cast<std::size_t>(f), s.vx, s.vy);
+        // Files of format 1 hold no spins: then the fluid's (below).
+        spins = r.has_spins();
+        if (spins) r.spins(static_cast<std::size_t>(f), s.omega);
+        if (spins && !s.omega.isFinite().all())
+          throw fail("file", fmt::format("{}: frame {} has an angular velocity that is not finite",
+                                         path, f));
+      }
     }
   } catch (const Error& e) {
     const std::string what = e.what();

@@ -163,6 +163,7 @@ RunResult run_in(const Scenario& sc, const RunOptions& opt) {
     h.periodic_x = scene->domain().periodic_x();
     h.Lx = scene->domain().Lx();
     h.Ly = h.periodic_x && h.Lx > 0 ? scene->domain().area() / h.Lx : 0;
+    h.Lz = 2 * sc.medium.R_p;  // the box's z edge: the slab the discs of a 2D run fill
     h.scenario_yaml = scenario_yaml;
     h.run_id = run_id;
     if (const char* u = std::getenv("USER"); u && *u)

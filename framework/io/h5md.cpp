@@ -119,6 +119,10 @@ Id open_dataset(hid_t loc, const std::string& name) {
   return make(H5Dopen2(loc, name.c_str(), H5P_DEFAULT), fmt::format("opening {}", name));
 }
 bool exists(hid_t loc, const char* name) { return H5Lexists(loc, name, H5P_DEFAULT) > 0; }
+bool is_group(hid_t loc, const char* name) {
+  Id o(H5Oopen(loc, name, H5P_DEFAULT));
+  return o.valid() && H5Iget_type(o) == H5I_GROUP;
+}
 
 void write_attr(hid_t obj, const char* name, hid_t file_type, hid_t mem_type,
                 const std::vector<hsize_t>& dims, const void* data) {
@@ -142,6 +146,13 @@ void write_attr_strs(hid_t obj, const char* name, const std::vector<std::string>
   std::vector<const char*> p;
   for (const auto& s : v) p.push_back(s.c_str());
   write_attr(obj, name, t, t, {v.size()}, p.data());
+}
+// A fixed-length ASCII string, as H5MD's units module asks for.
+void write_attr_fixed_str(hid_t obj, const char* name, const std::string& v) {
+  Id t = make(H5Tcopy(H5T_C_S1), "string type");
+  check_ok(H5Tset_size(t, std::max<std::size_t>(1, v.size())), "string type");
+  check_ok(H5Tset_strpad(t, H5T_STR_NULLPAD), "string type");
+  write_attr(obj, name, t, t, {}, v.c_str());
 }
 void write_attr_i64(hid_t obj, const char* name, std::int64_t v) {
   write_attr(obj, name, H5T_STD_I64LE, H5T_NATIVE_INT64, {}, &v);
@@ -416,6 +427,12 @@ struct Series {
 
 const char* const kObservables[] = {"n_p", "n_p2", "n_aggregates", "largest_aggregate"};
 
+// The trajectory's format (/parameters@format_version): 2 stores 3-component
+// vectors, a 3-dimensional box with time-dependent edges and the angular
+// velocities; files without the attribute are of format 1 (2 components, a
+// 2-dimensional box with a fixed edges dataset, no angular velocities).
+constexpr std::int64_t kTrajectoryFormat = 2;
+
 }  // namespace
 
 // ---------------------------------------------------------------- writer
@@ -429,11 +446,16 @@ const char* const kObservables[] = {"n_p", "n_p2", "n_aggregates", "largest_aggr
 // while every write of HDF5 lands on space already held.
 struct TrajectoryWriter::Impl {
   Id file, parameters, committed;
-  Series position, velocity, aggregate;
+  Series position, velocity, spin, aggregate, edges;
   Series obs[4];
   std::size_t n = 0;
   bool periodic = false;
   double Lx = 0;
+  // The file's format: 3 components per vector with angular velocities and
+  // time-dependent box edges (format 2), or 2 without either (format 1).
+  int components = 3;
+  bool has_spin = false, has_edges = false;
+  double box[9] = {};  // the edges matrix, written with every frame
   std::vector<double> buf;
   int fd = -1;                            // the same file: the lock and the reservation
   hsize_t reserve = 0, base_reserve = 0;  // bytes held beyond the allocated end
@@ -464,7 +486,7 @@ struct TrajectoryWriter::Impl {
                           ? "another writer has it open (a run still going on in this directory?)"
                           : fmt::format("locking for writing: {}", std::strerror(e)));
     }
-    base_reserve = 4 * (n * (2 * 16 + 4) + 4 * 24) + 256 * 1024;
+    base_reserve = 4 * (n * (3 * 24 + 4) + 5 * 24 + 72) + 256 * 1024;
   }
   // After this only appends and writes of existing datasets: readers may
   // open the file (H5F_ACC_SWMR_READ) while it is written. Files of an
@@ -484,7 +506,9 @@ struct TrajectoryWriter::Impl {
   void close_objects() {
     position = Series();
     velocity = Series();
+    spin = Series();
     aggregate = Series();
+    edges = Series();
     for (auto& s : obs) s = Series();
     committed.reset();
     parameters.reset();
@@ -562,22 +586,41 @@ TrajectoryWriter::TrajectoryWriter(const std::string& path, const TrajectoryHead
       Id creator = create_group(g, "creator");
       write_attr_str(creator, "name", "coagulum");
       write_attr_str(creator, "version", COAGULUM_VERSION);
+      // H5MD's units module: every value is in SI units. The datasets carry
+      // no `unit` attribute: MDAnalysis 2.4 refuses a file whose position
+      // unit it does not know ("m" among them) and reads the fixed-length
+      // strings the module prescribes as bytes it does not recognise.
+      Id modules = create_group(g, "modules");
+      Id units = create_group(modules, "units");
+      const int module_version[2] = {1, 0};
+      write_attr(units, "version", H5T_STD_I32LE, H5T_NATIVE_INT, {2}, module_version);
+      write_attr_fixed_str(units, "system", "SI");
     }
     Id particles = create_group(m.file, "particles");
     Id all = create_group(particles, "all");
+    const hsize_t n = h.particles;
     {
+      // Three dimensions whatever the model's: the discs of a 2D run lie in
+      // the plane z = 0, and the box's z edge is the slab they fill (2 R_p,
+      // not periodic). MDAnalysis reads only 3-dimensional boxes, and edges
+      // only as a time-dependent element of box vectors (which a sheared
+      // box in 3D needs anyway).
       Id box = create_group(all, "box");
-      const int dim = 2;
+      const int dim = 3;
       write_attr(box, "dimension", H5T_STD_I32LE, H5T_NATIVE_INT, {}, &dim);
-      write_attr_strs(box, "boundary", {h.periodic_x ? "periodic" : "none", "none"});
+      write_attr_strs(box, "boundary", {h.periodic_x ? "periodic" : "none", "none", "none"});
       if (h.periodic_x) {
-        const double edges[2] = {h.Lx, h.Ly};
-        write_array(box, "edges", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, {2}, edges);
+        m.has_edges = true;
+        m.box[0] = h.Lx;
+        m.box[4] = h.Ly;
+        m.box[8] = h.Lz;
+        m.edges = Series::create(box, "edges", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, {3, 3});
       }
     }
-    const hsize_t n = h.particles;
-    m.position = Series::create(all, "position", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, {n, 2});
-    m.velocity = Series::create(all, "velocity", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, {n, 2});
+    m.position = Series::create(all, "position", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, {n, 3});
+    m.velocity = Series::create(all, "velocity", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, {n, 3});
+    m.spin = Series::create(all, "angular_velocity", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, {n, 3});
+    m.has_spin = true;
     m.aggregate = Series::create(all, "aggregate", H5T_STD_I32LE, H5T_NATIVE_INT, {n});
     Id obs = create_group(m.file, "observables");
     for (int k = 0; k < 4; ++k)
@@ -586,6 +629,8 @@ TrajectoryWriter::TrajectoryWriter(const std::string& path, const TrajectoryHead
     write_string_dataset(m.parameters, "scenario_yaml", h.scenario_yaml);
     write_string_dataset(m.parameters, "version", COAGULUM_VERSION);
     if (!h.run_id.empty()) write_attr_str(m.parameters, "run_id", h.run_id);
+    write_attr_i64(m.parameters, "format_version", kTrajectoryFormat);
+    write_attr_i64(m.parameters, "model_dimension", 2);
     const std::int64_t none[2] = {0, 0};
     write_array(m.parameters, "committed", H5T_STD_I64LE, H5T_NATIVE_INT64, {2}, none);
     m.committed = open_dataset(m.parameters, "committed");
@@ -621,11 +666,31 @@ std::unique_ptr<TrajectoryWriter> TrajectoryWriter::reopen(const std::string& pa
     Id obs = open_group(m->file, "observables");
     for (int k = 0; k < 4; ++k) m->obs[k] = Series::open(obs, kObservables[k], H5T_NATIVE_INT64);
     m->n = m->position.inner.at(0);
+    m->components = static_cast<int>(m->position.inner.at(1));
+    if ((m->components != 2 && m->components != 3) || m->velocity.inner != m->position.inner)
+      throw H5Failure("/particles/all/position and velocity: expected [T, N, 2] or [T, N, 3]");
+    if (m->components == 3) {
+      m->spin = Series::open(all, "angular_velocity", H5T_NATIVE_DOUBLE);
+      if (m->spin.inner != m->position.inner)
+        throw H5Failure("/particles/all/angular_velocity: expected [T, N, 3]");
+      m->has_spin = true;
+    }
     {
       Id box = open_group(all, "box");
       const auto b = read_attr_strs(box, "boundary");
       m->periodic = !b.empty() && b[0] == "periodic";
-      if (m->periodic) m->Lx = read_array<double>(box, "edges", H5T_NATIVE_DOUBLE).at(0);
+      if (m->periodic && is_group(box, "edges")) {
+        // Format 2: the box with every frame; it is the same in each.
+        m->edges = Series::open(box, "edges", H5T_NATIVE_DOUBLE);
+        if (m->edges.inner != std::vector<hsize_t>{3, 3} || m->edges.length() == 0)
+          throw H5Failure("/particles/all/box/edges: expected a frame of [3, 3] box vectors");
+        const auto e = m->edges.read_sample<double>(0, H5T_NATIVE_DOUBLE);
+        std::copy(e.begin(), e.end(), m->box);
+        m->has_edges = true;
+        m->Lx = m->box[0];
+      } else if (m->periodic) {
+        m->Lx = read_array<double>(box, "edges", H5T_NATIVE_DOUBLE).at(0);
+      }
     }
     m->parameters = open_group(m->file, "parameters");
     std::int64_t have_s = 0, have_f = 0;
@@ -645,6 +710,8 @@ std::unique_ptr<TrajectoryWriter> TrajectoryWriter::reopen(const std::string& pa
           fmt::format("holds {} samples and {} frames, fewer than the checkpoint's {} and {}",
                       have_s, have_f, samples, frames));
     for (auto* s : {&m->position, &m->velocity, &m->aggregate}) s->truncate(frames);
+    if (m->has_spin) m->spin.truncate(frames);
+    if (m->has_edges) m->edges.truncate(frames);
     for (auto& s : m->obs) s.truncate(samples);
     m->write_counts(samples, frames);
     // The counts live in /parameters/committed now (attributes cannot change
@@ -685,7 +752,10 @@ void TrajectoryWriter::append_frame(std::int64_t step, double t, const State& s,
       throw H5Failure(fmt::format("a frame of {} particles (labels {}) in a trajectory of {}",
                                   s.size(), labels.size(), m.n));
     const hsize_t k = pending_frames_;
-    m.buf.resize(2 * m.n);
+    const std::size_t c = static_cast<std::size_t>(m.components);
+    // z components (format 2): 0 for the positions and velocities of a 2D
+    // run, whose spins are about z.
+    m.buf.assign(c * m.n, 0.0);
     for (std::size_t i = 0; i < m.n; ++i) {
       double x = s.x[static_cast<Eigen::Index>(i)];
       if (m.periodic) {
@@ -693,16 +763,24 @@ void TrajectoryWriter::append_frame(std::int64_t step, double t, const State& s,
         if (x >= m.Lx) x -= m.Lx;  // rounding of a tiny negative x
         if (x < 0) x = 0;
       }
-      m.buf[2 * i] = x;
-      m.buf[2 * i + 1] = s.y[static_cast<Eigen::Index>(i)];
+      m.buf[c * i] = x;
+      m.buf[c * i + 1] = s.y[static_cast<Eigen::Index>(i)];
     }
     m.position.append(k, step, t, m.buf.data());
     for (std::size_t i = 0; i < m.n; ++i) {
-      m.buf[2 * i] = s.vx[static_cast<Eigen::Index>(i)];
-      m.buf[2 * i + 1] = s.vy[static_cast<Eigen::Index>(i)];
+      m.buf[c * i] = s.vx[static_cast<Eigen::Index>(i)];
+      m.buf[c * i + 1] = s.vy[static_cast<Eigen::Index>(i)];
     }
     m.velocity.append(k, step, t, m.buf.data());
+    if (m.has_spin) {
+      for (std::size_t i = 0; i < m.n; ++i) {
+        m.buf[c * i] = m.buf[c * i + 1] = 0;
+        m.buf[c * i + 2] = s.omega[static_cast<Eigen::Index>(i)];
+      }
+      m.spin.append(k, step, t, m.buf.data());
+    }
     m.aggregate.append(k, step, t, labels.data());
+    if (m.has_edges) m.edges.append(k, step, t, m.box);
     ++pending_frames_;
   });
 }
@@ -748,8 +826,9 @@ void TrajectoryWriter::close() {
 
 struct TrajectoryReader::Impl {
   Id file;
-  Series position, velocity, aggregate;
+  Series position, velocity, spin, aggregate;
   Series obs[4];
+  std::size_t components = 2;  // of each stored vector
 };
 
 TrajectoryReader::TrajectoryReader(const std::string& path)
@@ -769,14 +848,40 @@ TrajectoryReader::TrajectoryReader(const std::string& path)
     m.aggregate = Series::open(all, "aggregate", H5T_NATIVE_INT);
     Id obs = open_group(m.file, "observables");
     for (int k = 0; k < 4; ++k) m.obs[k] = Series::open(obs, kObservables[k], H5T_NATIVE_INT64);
-    if (m.position.inner.size() != 2 || m.position.inner[1] != 2)
-      throw H5Failure("/particles/all/position/value: expected [T, N, 2]");
+    if (m.position.inner.size() != 2 || (m.position.inner[1] != 2 && m.position.inner[1] != 3))
+      throw H5Failure("/particles/all/position/value: expected [T, N, 2] or [T, N, 3]");
+    m.components = m.position.inner[1];
     particles_ = m.position.inner[0];
+    if (m.velocity.inner != m.position.inner)
+      throw H5Failure("/particles/all/velocity/value: expected the shape of position/value");
+    if (m.aggregate.inner != std::vector<hsize_t>{particles_})
+      throw H5Failure("/particles/all/aggregate/value: expected [T, N]");
+    hsize_t frames = std::min({m.position.length(), m.velocity.length(), m.aggregate.length()});
+    if (m.components == 3 && exists(all, "angular_velocity")) {
+      m.spin = Series::open(all, "angular_velocity", H5T_NATIVE_DOUBLE);
+      if (m.spin.inner != m.position.inner)
+        throw H5Failure("/particles/all/angular_velocity/value: expected [T, N, 3]");
+      has_spins_ = true;
+      frames = std::min(frames, m.spin.length());
+    }
     {
       Id box = open_group(all, "box");
       const auto b = read_attr_strs(box, "boundary");
       periodic_x_ = !b.empty() && b[0] == "periodic";
-      if (exists(box, "edges")) {
+      if (exists(box, "edges") && is_group(box, "edges")) {
+        // Format 2: box vectors with every frame (the same in each here).
+        Series edges = Series::open(box, "edges", H5T_NATIVE_DOUBLE);
+        if (edges.inner != std::vector<hsize_t>{3, 3})
+          throw H5Failure("/particles/all/box/edges/value: expected [T, 3, 3]");
+        const hsize_t rows = edges.length();
+        frames = std::min(frames, rows);
+        if (rows > 0) {
+          const auto e = edges.read_sample<double>(0, H5T_NATIVE_DOUBLE);
+          Lx_ = e[0];
+          Ly_ = e[4];
+          Lz_ = e[8];
+        }
+      } else if (exists(box, "edges")) {  // format 1: [L, L/2]
         const auto e = read_array<double>(box, "edges", H5T_NATIVE_DOUBLE);
         if (e.size() >= 2) {
           Lx_ = e[0];
@@ -784,7 +889,6 @@ TrajectoryReader::TrajectoryReader(const std::string& path)
         }
       }
     }
-    hsize_t frames = std::min({m.position.length(), m.velocity.length(), m.aggregate.length()});
     hsize_t samples = m.obs[0].length();
     for (auto& s : m.obs) samples = std::min(samples, s.length());
     if (exists(m.file, "parameters/committed")) {
@@ -805,6 +909,15 @@ TrajectoryReader::TrajectoryReader(const std::string& path)
     }
     frames_ = frames;
     samples_ = samples;
+    if (exists(m.file, "parameters")) {
+      Id p = open_group(m.file, "parameters");
+      if (H5Aexists(p, "format_version") > 0)
+        format_version_ =
+            static_cast<int>(read_attr_scalar<std::int64_t>(p, "format_version", H5T_NATIVE_INT64));
+      if (H5Aexists(p, "model_dimension") > 0)
+        model_dimension_ = static_cast<int>(
+            read_attr_scalar<std::int64_t>(p, "model_dimension", H5T_NATIVE_INT64));
+    }
   } catch (const H5Failure& e) {
     throw Error(fmt::format("{}: {}", path, e.what()));
   }
@@ -887,11 +1000,12 @@ void TrajectoryReader::positions(std::size_t k, Eigen::ArrayXd& x, Eigen::ArrayX
   const auto v =
       reading(path_, [&] { return impl_->position.read_sample<double>(k, H5T_NATIVE_DOUBLE); });
   const auto n = static_cast<Eigen::Index>(particles_);
+  const auto c = static_cast<Eigen::Index>(impl_->components);
   x.resize(n);
   y.resize(n);
   for (Eigen::Index i = 0; i < n; ++i) {
-    x[i] = v[static_cast<std::size_t>(2 * i)];
-    y[i] = v[static_cast<std::size_t>(2 * i + 1)];
+    x[i] = v[static_cast<std::size_t>(c * i)];
+    y[i] = v[static_cast<std::size_t>(c * i + 1)];
   }
 }
 void TrajectoryReader::velocities(std::size_t k, Eigen::ArrayXd& vx, Eigen::ArrayXd& vy) const {
@@ -899,12 +1013,23 @@ void TrajectoryReader::velocities(std::size_t k, Eigen::ArrayXd& vx, Eigen::Arra
   const auto v =
       reading(path_, [&] { return impl_->velocity.read_sample<double>(k, H5T_NATIVE_DOUBLE); });
   const auto n = static_cast<Eigen::Index>(particles_);
+  const auto c = static_cast<Eigen::Index>(impl_->components);
   vx.resize(n);
   vy.resize(n);
   for (Eigen::Index i = 0; i < n; ++i) {
-    vx[i] = v[static_cast<std::size_t>(2 * i)];
-    vy[i] = v[static_cast<std::size_t>(2 * i + 1)];
+    vx[i] = v[static_cast<std::size_t>(c * i)];
+    vy[i] = v[static_cast<std::size_t>(c * i + 1)];
   }
+}
+void TrajectoryReader::spins(std::size_t k, Eigen::ArrayXd& omega) const {
+  check_frame(path_, k, frames_);
+  if (!has_spins_)
+    throw Error(fmt::format("{}: holds no angular velocities (a file of format 1)", path_));
+  const auto v =
+      reading(path_, [&] { return impl_->spin.read_sample<double>(k, H5T_NATIVE_DOUBLE); });
+  const auto n = static_cast<Eigen::Index>(particles_);
+  omega.resize(n);
+  for (Eigen::Index i = 0; i < n; ++i) omega[i] = v[static_cast<std::size_t>(3 * i + 2)];
 }
 std::vector<int> TrajectoryReader::aggregates(std::size_t k) const {
   check_frame(path_, k, frames_);

@@ -1,16 +1,19 @@
 #pragma once
 // Output files: the H5MD trajectory (trajectory.h5) and the checkpoint
 // (checkpoint.h5), both HDF5. The trajectory layout is a contract that scripts
-// rely on:
+// and other programs (MDAnalysis) rely on; docs/output.md describes it in full:
 //
 //   /h5md                      attrs version = [1, 1]
 //     author                   attr name
 //     creator                  attrs name = "coagulum", version
-//   /particles/all/box         attrs dimension = 2, boundary = [periodic|none, none];
-//                              dataset edges = [L, L/2] (absent for an unbounded domain)
-//   /particles/all/position    step int64 [T], time float64 [T], value float64 [T, N, 2]
-//                              (x wrapped into [0, L) when x is periodic)
-//   /particles/all/velocity    step, time, value float64 [T, N, 2]
+//     modules/units            attrs version = [1, 0], system = "SI" (every value in SI units)
+//   /particles/all/box         attrs dimension = 3, boundary = [periodic|none, none, none]
+//     edges                    step, time, value float64 [T, 3, 3]: the box vectors as rows,
+//                              diag(L, L/2, 2 R_p) in a 2D shear cell (absent in free space)
+//   /particles/all/position    step int64 [T], time float64 [T], value float64 [T, N, 3]
+//                              (x wrapped into [0, L) when x is periodic; z = 0 in 2D)
+//   /particles/all/velocity    step, time, value float64 [T, N, 3] (v_z = 0 in 2D)
+//   /particles/all/angular_velocity  step, time, value float64 [T, N, 3] (in 2D (0, 0, omega))
 //   /particles/all/aggregate   step, time, value int32 [T, N] (component id per particle)
 //   /observables/{n_p, n_p2, n_aggregates, largest_aggregate}
 //                              step, time, value int64 [T]
@@ -18,7 +21,13 @@
 //                              committed int64 [2]: how many observable samples and
 //                              particle frames are complete on disk (files of
 //                              earlier versions: attrs samples, frames);
-//                              attr run_id (string): the run that wrote the file
+//                              attrs run_id (string): the run that wrote the file,
+//                              format_version = 2, model_dimension = 2
+//
+// Format 1 (files without /parameters@format_version) stored 2-component
+// vectors ([T, N, 2]), a 2-dimensional box with a fixed edges dataset [L, L/2]
+// and no angular velocities. Both formats read; a reopened file is continued
+// in its own format.
 //
 // Every series is an extensible chunked dataset, appended sample by sample; the
 // file is flushed after each sample and only then are the counts in
@@ -42,6 +51,10 @@ struct TrajectoryHeader {
   std::size_t particles = 0;
   bool periodic_x = false;  // shear cell: periodic in x, walls in y
   double Lx = 0, Ly = 0;    // box edges, written when periodic_x
+  // The box's z edge, written when periodic_x: in a 2D run 2 R_p, the
+  // thickness of the slab that the discs (as spheres of radius R_p about z = 0)
+  // fill; not a period (z is not periodic).
+  double Lz = 0;
   std::string scenario_yaml;
   std::string author = "unknown";
   std::string run_id;  // written as /parameters@run_id when not empty
@@ -97,11 +110,17 @@ class TrajectoryReader {
   TrajectoryReader& operator=(const TrajectoryReader&) = delete;
 
   std::size_t particles() const { return particles_; }
+  // /parameters@format_version (2 now); 1 for a file without it (2-component
+  // vectors, a 2-dimensional box).
+  int format_version() const { return format_version_; }
+  // The model's dimension (/parameters@model_dimension; 2 in files of format 1).
+  int model_dimension() const { return model_dimension_; }
   std::size_t frames() const { return frames_; }    // particle frames readable
   std::size_t samples() const { return samples_; }  // observable samples readable
   bool periodic_x() const { return periodic_x_; }
   double Lx() const { return Lx_; }
   double Ly() const { return Ly_; }
+  double Lz() const { return Lz_; }  // 0 in files of format 1
   std::string scenario_yaml() const;
   std::string version() const;
   std::string creator_version() const;
@@ -111,6 +130,10 @@ class TrajectoryReader {
   std::vector<double> frame_times() const;
   void positions(std::size_t frame, Eigen::ArrayXd& x, Eigen::ArrayXd& y) const;
   void velocities(std::size_t frame, Eigen::ArrayXd& vx, Eigen::ArrayXd& vy) const;
+  // Whether the frames hold angular velocities (files of format 1 do not).
+  bool has_spins() const { return has_spins_; }
+  // The spins of a frame: the z component of each angular velocity (2D).
+  void spins(std::size_t frame, Eigen::ArrayXd& omega) const;
   std::vector<int> aggregates(std::size_t frame) const;
 
   std::vector<std::int64_t> observable_steps() const;
@@ -123,8 +146,9 @@ class TrajectoryReader {
   std::string path_;
   std::unique_ptr<Impl> impl_;
   std::size_t particles_ = 0, frames_ = 0, samples_ = 0;
-  bool periodic_x_ = false;
-  double Lx_ = 0, Ly_ = 0;
+  int format_version_ = 1, model_dimension_ = 2;
+  bool periodic_x_ = false, has_spins_ = false;
+  double Lx_ = 0, Ly_ = 0, Lz_ = 0;
 };
 
 // Everything a run needs to continue exactly where it stopped.
