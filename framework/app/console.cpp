@@ -60,13 +60,15 @@ std::string duration_text(double s) {
 
 // ---------------------------------------------------------------- progress
 
-Progress::Progress(bool enabled, LogScope& log, double t0, double t_end, std::uint64_t steps0)
+Progress::Progress(bool enabled, LogScope& log, double t0, double t_end, std::uint64_t steps0,
+                   double G)
     : bar_(enabled && ::isatty(STDERR_FILENO)),
       lines_(enabled && !bar_),
       log_(log),
       t0_(t0),
       t_end_(t_end),
       steps0_(steps0),
+      G_(G),
       start_(std::chrono::steady_clock::now()),
       next_decile_(static_cast<int>(std::floor(10 * t0 / t_end)) + 1) {}
 
@@ -77,8 +79,11 @@ void Progress::update(double t, std::uint64_t steps, bool last) {
   const double sim_rate = wall > 0 ? (t - t0_) / wall : 0;
   const double step_rate = wall > 0 ? static_cast<double>(steps - steps0_) / wall : 0;
   const double eta = sim_rate > 0 ? (t_end_ - t) / sim_rate : NAN;
-  const std::string text = fmt::format("t = {:.3e} / {:.3e} s  {:.3g} s/s  {:.3g} steps/s  ETA {}",
-                                       t, t_end_, sim_rate, step_rate, duration_text(eta));
+  const std::string strain =
+      G_ > 0 ? fmt::format("strain = {:.4g} / {:.4g}  ", G_ * t, G_ * t_end_) : std::string();
+  const std::string text =
+      fmt::format("{}t = {:.3e} / {:.3e} s  {:.3g} s/s  {:.3g} steps/s  ETA {}", strain, t, t_end_,
+                  sim_rate, step_rate, duration_text(eta));
   const int decile = static_cast<int>(std::floor(10 * frac + 1e-9));
   const bool log_now = decile >= next_decile_ || last;
   if (log_now) {

@@ -35,10 +35,12 @@ class LogScope {
 };
 
 // The progress bar on a terminal, a log line every ~10 % elsewhere (always in
-// run.log).
+// run.log). With a shear rate G > 0 (a run whose length is given in strain
+// units) it shows the strain G t as well as the time.
 class Progress {
  public:
-  Progress(bool enabled, LogScope& log, double t0, double t_end, std::uint64_t steps0);
+  Progress(bool enabled, LogScope& log, double t0, double t_end, std::uint64_t steps0,
+           double G = 0);
   void update(double t, std::uint64_t steps, bool last);
   // Ends the bar's line before something else is printed.
   void interrupt();
@@ -48,6 +50,7 @@ class Progress {
   LogScope& log_;
   double t0_, t_end_;
   std::uint64_t steps0_;
+  double G_;
   std::chrono::steady_clock::time_point start_, drawn_{};
   int next_decile_;
   bool shown_ = false;

@@ -44,8 +44,12 @@ std::string first_difference(const YAML::Node& a, const YAML::Node& b, const std
     return {};
   }
   if (a.IsMap()) {
-    static const std::vector<std::string> ignored = {
-        "analysis", "run.t_end", "run.checkpoint_every", "run.trajectory_every"};
+    static const std::vector<std::string> ignored = {"analysis",
+                                                     "run.t_end",
+                                                     "run.strain_end",
+                                                     "run.stop",
+                                                     "run.checkpoint_every",
+                                                     "run.trajectory_every"};
     std::vector<std::string> keys;
     for (const auto& kv : a) keys.push_back(kv.first.Scalar());
     for (const auto& kv : b)
@@ -101,8 +105,9 @@ Checkpoint resume_checkpoint(const Scenario& sc, const std::filesystem::path& ck
         traj_path.string(), ckpt_path.string(), d));
   if (const auto d = first_difference(saved, YAML::Load(sc.resolved_yaml), ""); !d.empty())
     throw Error(fmt::format(
-        "--resume: the scenario differs from the one {} was written with, at {}; only run.t_end, "
-        "run.checkpoint_every, run.trajectory_every and the analysis section may change",
+        "--resume: the scenario differs from the one {} was written with, at {}; only run.t_end "
+        "(or run.strain_end), run.stop, run.checkpoint_every, run.trajectory_every and the "
+        "analysis section may change",
         ckpt_path.string(), d));
   if (traj_n != c.state.size())
     throw Error(fmt::format("--resume: {} holds {} particles, {} {}", traj_path.string(), traj_n,

@@ -25,6 +25,7 @@
 #endif
 
 #include "framework/analysis/analysis.hpp"
+#include "framework/analysis/plateau.hpp"
 #include "framework/api/domain.hpp"
 #include "framework/api/error.hpp"
 #include "framework/api/integrator.hpp"
@@ -172,9 +173,45 @@ RunResult run_in(const Scenario& sc, const RunOptions& opt) {
   }
   const std::size_t n = scene->state.size();
   const AnalysisSetup analysis = analysis_setup(sc, *scene, n, std::nullopt);
-  spdlog::info("{}: {} particles, integrator {}, to t = {:g} s in {} samples; output in {}",
-               sc.name, n, sc.integrator_kind, static_cast<double>(sc.run["t_end"]), n_samples,
-               dir.string());
+  // Strain G t where the run's length is given in strain units (run.strain_end).
+  const double G = scene->domain().shear_rate();
+  const bool in_strain = sc.run.has("strain_end");
+  auto strain_text = [&](double t) {
+    return G > 0 ? fmt::format(" (strain G t = {:.6g})", G * t) : std::string();
+  };
+  std::optional<PlateauRule> plateau_rule;
+  if (sc.run_stop)
+    plateau_rule = PlateauRule{(*sc.run_stop)["plateau_window"],
+                               (*sc.run_stop)["plateau_tolerance"], (*sc.run_stop)["min_rise"]};
+  PlateauCheck plateau;  // at the last sample
+  auto levelled_off = [&] {
+    if (!plateau_rule) return false;
+    plateau = check_plateau(series, n, *plateau_rule, time_tolerance(sc));
+    return plateau.reached;
+  };
+  if (in_strain)
+    spdlog::info(
+        "{}: {} particles, integrator {}, to strain {:g} (t = {:g} s at G = {:g} s^-1) "
+        "in {} samples; output in {}",
+        sc.name, n, sc.integrator_kind, static_cast<double>(sc.run["strain_end"]),
+        static_cast<double>(sc.run["t_end"]), G, n_samples, dir.string());
+  else
+    spdlog::info("{}: {} particles, integrator {}, to t = {:g} s in {} samples; output in {}",
+                 sc.name, n, sc.integrator_kind, static_cast<double>(sc.run["t_end"]), n_samples,
+                 dir.string());
+  // A checkpoint at a sample where n_p had levelled off is that of a run that
+  // stopped there: resuming it does nothing more (unless run.stop changed).
+  bool plateau_stop = false;
+  const std::size_t first_sample = next;
+  if (opt.resume && next > 0 && next <= n_samples && levelled_off()) {
+    plateau_stop = true;
+    spdlog::info("{}: the run had stopped at t = {:.6g} s{}: {}; nothing to do", sc.name,
+                 series.back().t, strain_text(series.back().t),
+                 plateau_text(plateau, *plateau_rule, n));
+  } else if (opt.resume && next > n_samples) {
+    spdlog::info("{}: the run had reached run.t_end = {:g} s; nothing to do", sc.name,
+                 static_cast<double>(sc.run["t_end"]));
+  }
   log.file().info("run id {}", run_id.empty() ? "none (files of an earlier version)" : run_id);
 
   auto steps = [&] { return steps_base + integrator->steps(); };
@@ -207,11 +244,12 @@ RunResult run_in(const Scenario& sc, const RunOptions& opt) {
                        static_cast<long long>(writer->samples()) - 1);
   };
 
-  Progress progress(opt.progress, log, scene->state.t, sc.run["t_end"], steps());
+  Progress progress(opt.progress, log, scene->state.t, sc.run["t_end"], steps(),
+                    in_strain ? G : 0.0);
   std::vector<int> labels;
   bool stopped = false;
   double output_s = 0;  // this session's wall time in analysis and output
-  for (std::size_t k = next; k <= n_samples; ++k) {
+  for (std::size_t k = next; k <= n_samples && !plateau_stop; ++k) {
     const double t = sample_time(sc, k);
     if (k > 0) {
       try {
@@ -232,10 +270,13 @@ RunResult run_in(const Scenario& sc, const RunOptions& opt) {
     const ClusterStats stats =
         find_aggregates(scene->state.x, scene->state.y, analysis.bonds, &labels);
     series.push_back({t, stats});
+    // The run ends at t_end, or at the first sample before it where n_p has
+    // levelled off (with a last frame and checkpoint there, as at t_end).
+    plateau_stop = k < n_samples && levelled_off();
+    const bool last = k == n_samples || plateau_stop;
     const auto step = static_cast<std::int64_t>(steps());
     try {
-      if (k % trajectory_every == 0 || k == n_samples)
-        writer->append_frame(step, t, scene->state, labels);
+      if (k % trajectory_every == 0 || last) writer->append_frame(step, t, scene->state, labels);
       writer->append_observables(step, t, stats);
       writer->commit();
     } catch (const Error& e) {
@@ -250,7 +291,6 @@ RunResult run_in(const Scenario& sc, const RunOptions& opt) {
       writer->close();
       throw Error(msg);
     }
-    const bool last = k == n_samples;
     const bool stop = signals.received() != 0;
     if (last || stop || (k + 1) % checkpoint_every == 0) {
       try {
@@ -266,6 +306,15 @@ RunResult run_in(const Scenario& sc, const RunOptions& opt) {
         std::chrono::duration<double>(std::chrono::steady_clock::now() - output_start).count();
     if (opt.after_sample) opt.after_sample(k);
     progress.update(t, steps(), last);
+    if (plateau_stop) {
+      progress.interrupt();
+      spdlog::info(
+          "{}: n_p has levelled off, the run stops at t = {:.6g} s{} (sample {} of {}, "
+          "before run.t_end = {:g} s): {}",
+          sc.name, t, strain_text(t), k, n_samples, static_cast<double>(sc.run["t_end"]),
+          plateau_text(plateau, *plateau_rule, n));
+      break;
+    }
     if (stop && !last) {
       progress.interrupt();
       spdlog::warn(
@@ -280,16 +329,23 @@ RunResult run_in(const Scenario& sc, const RunOptions& opt) {
 
   const State& s = scene->state;
   const double t_end = sc.run["t_end"];
-  if (!stopped && !(std::abs(s.t - t_end) <= time_tolerance(sc)))
+  if (!stopped && !plateau_stop && !(std::abs(s.t - t_end) <= time_tolerance(sc)))
     throw Error(fmt::format("the run ended at t = {:.9g} s, not at run.t_end = {:.9g} s; {}", s.t,
                             t_end, kept()));
   const double wall_s = wall();
   SummaryBuilder b;
   b.add("scenario", std::string(sc.name), "-");
   b.add("complete", !stopped, "-", stopped ? "stopped by a signal; continue with --resume" : "");
+  const std::string stop_reason = stopped ? "signal" : plateau_stop ? "plateau" : "t_end";
+  b.add("stop_reason", stop_reason, "-",
+        stopped        ? "stopped by a signal; continue with --resume"
+        : plateau_stop ? "run.stop: " + plateau_text(plateau, *plateau_rule, n)
+                       : "reached run.t_end");
   b.count("N", n, "particles");
   b.add("t_end", static_cast<double>(sc.run["t_end"]), "s");
+  if (in_strain) b.add("strain_end", static_cast<double>(sc.run["strain_end"]), "-", "G t_end");
   b.add("t_reached", s.t, "s", "simulated time reached");
+  if (G > 0) b.add("strain_reached", G * s.t, "-", "G t_reached");
   b.count("samples", series.size());
   b.count("steps", steps(), "accepted integrator steps");
   b.count("rhs_evaluations", rhs());
@@ -314,6 +370,7 @@ RunResult run_in(const Scenario& sc, const RunOptions& opt) {
   r.out_dir = dir.string();
   r.summary = b.take();
   r.complete = !stopped;
+  r.stop_reason = stop_reason;
   {
     const std::string tmp = summary_path.string() + ".tmp";
     std::ofstream out(tmp);
@@ -325,6 +382,8 @@ RunResult run_in(const Scenario& sc, const RunOptions& opt) {
       throw Error(fmt::format("{}: cannot write the summary{}", summary_path.string(),
                               ec ? ": " + ec.message() : ""));
   }
+  if (!stopped && !plateau_stop && first_sample <= n_samples)
+    spdlog::info("{}: reached run.t_end = {:g} s{}", sc.name, t_end, strain_text(t_end));
   log.file().info("finished: {} samples, t = {:.6g} s, {} steps, {:.3f} s wall", series.size(), s.t,
                   steps(), wall_s);
   log.file().info("summary:\n{}", summary_text(r.summary));

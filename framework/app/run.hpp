@@ -1,8 +1,8 @@
 #pragma once
 // The run loop behind `coagulum run`: builds the scene, samples it every
-// run.sample_dt up to run.t_end into DIR/trajectory.h5 (H5MD, framework/io/h5md.hpp),
-// keeps DIR/checkpoint.h5 to resume from, logs to DIR/run.log and ends with
-// DIR/summary.yaml.
+// run.sample_dt up to run.t_end (or until n_p has levelled off, run.stop) into DIR/trajectory.h5
+// (H5MD, framework/io/h5md.hpp), keeps DIR/checkpoint.h5 to resume from, logs to DIR/run.log and
+// ends with DIR/summary.yaml.
 #include <cstddef>
 #include <functional>
 #include <string>
@@ -25,7 +25,10 @@ struct RunOptions {
 struct RunResult {
   std::string out_dir;
   Summary summary;
-  bool complete = false;  // reached run.t_end (false: stopped by a signal)
+  bool complete = false;  // reached run.t_end or its run.stop (false: stopped by a signal)
+  // Why the run ended: "t_end" (it reached run.t_end), "plateau" (n_p had
+  // levelled off, run.stop) or "signal" (stopped by SIGINT or SIGTERM).
+  std::string stop_reason;
 };
 
 // Throws Error with a message naming what failed and what was kept on disk.

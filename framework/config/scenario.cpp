@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <charconv>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <limits>
@@ -33,6 +34,7 @@ const Params& Scenario::interaction(const std::string& name) const {
 }
 
 Schema run_schema() {
+  const double inf = std::numeric_limits<double>::infinity();
   Schema s;
   s.params = {positive("t_end", "s", 1e-6, "simulated time to reach"),
               positive("sample_dt", "s", 4e-10, "sampling interval")};
@@ -45,6 +47,41 @@ Schema run_schema() {
   frames.integer = true;
   s.params.push_back(every);
   s.params.push_back(frames);
+  // In strain units (G t, with G the domain's shear rate): given in place of
+  // t_end and sample_dt, which are derived from them.
+  ParamSpec strain_end = optional_ranged("strain_end", "-", 0, inf,
+                                         "run length in strain units G t, in place of t_end "
+                                         "(t_end = strain_end / G)");
+  strain_end.min_exclusive = true;
+  ParamSpec sample_strain = optional_ranged("sample_strain", "-", 0, inf,
+                                            "sampling interval in strain units G t, in place of "
+                                            "sample_dt (sample_dt = sample_strain / G)");
+  sample_strain.min_exclusive = true;
+  s.params.push_back(strain_end);
+  s.params.push_back(sample_strain);
+  return s;
+}
+
+Schema run_stop_schema() {
+  const double inf = std::numeric_limits<double>::infinity();
+  ParamSpec window = optional_ranged("plateau_window", "s", 0, inf,
+                                     "n_p has levelled off when it changed by at most "
+                                     "plateau_tolerance over this much simulated time");
+  window.min_exclusive = true;
+  ParamSpec strain = optional_ranged("plateau_strain", "-", 0, inf,
+                                     "the same window in strain units G t, in place of "
+                                     "plateau_window");
+  strain.min_exclusive = true;
+  ParamSpec tolerance = ranged("plateau_tolerance", "-", 0.02, 0, 1,
+                               "largest (max n_p - min n_p) / max n_p over the window that "
+                               "counts as levelled off");
+  tolerance.max_exclusive = true;
+  ParamSpec rise = ranged("min_rise", "-", 0.5, 0, 1,
+                          "the stop fires only once n_p has risen by at least this fraction of "
+                          "N above its first sample (a stable dispersion runs to t_end)");
+  rise.min_exclusive = true;
+  Schema s;
+  s.params = {window, strain, tolerance, rise};
   return s;
 }
 
@@ -643,37 +680,123 @@ Scenario parse_scenario(const std::string& text, const std::string& source,
   }
 
   res["run"] = YAML::Node(YAML::NodeType::Map);
-  sc.run = v.section(root["run"], "run", run_schema(), res["run"]);
+  sc.run = v.section(root["run"], "run", run_schema(), res["run"], {"stop"});
   const YAML::Node run_node = root["run"];
   auto run_key = [&](const char* key) {
     return run_node.IsMap() ? static_cast<const YAML::Node&>(run_node)[key] : YAML::Node();
   };
-  if (sc.run.has("t_end") && sc.run.has("sample_dt")) {
-    const double t_end = sc.run["t_end"], dt = sc.run["sample_dt"];
-    const double samples = t_end / dt;
-    if (dt > t_end)
-      v.error(run_key("sample_dt"), "run.sample_dt",
-              fmt::format("{:g} s exceeds run.t_end = {:g} s: the run would take no sample", dt,
-                          t_end));
-    else if (!(samples <= kMaxSamples))
-      v.error(run_key("sample_dt"), "run.sample_dt",
-              fmt::format("run.t_end / run.sample_dt = {:g} / {:g} = {:.3g} samples, more than the "
-                          "{:g} a run may take (every sample is kept for the analysis)",
-                          t_end, dt, samples, kMaxSamples));
+  const YAML::Node stop_node = run_key("stop");
+  if (stop_node.IsDefined()) {
+    res["run"]["stop"] = YAML::Node(YAML::NodeType::Map);
+    sc.run_stop = v.section(stop_node, "run.stop", run_stop_schema(), res["run"]["stop"]);
+    auto given = [&](const char* key) {
+      return stop_node.IsMap() && static_cast<const YAML::Node&>(stop_node)[key].IsDefined();
+    };
+    if ((stop_node.IsNull() || stop_node.IsMap()) && !given("plateau_window") &&
+        !given("plateau_strain"))
+      v.error(place(run_node, "stop"), "run.stop",
+              "missing plateau_window (s) or plateau_strain (G t): the window over which n_p "
+              "must have levelled off");
   }
-  // A fixed step (dt), or the largest step of an adaptive one (dt_max), sets
-  // the fewest steps the run takes.
-  if (sc.run.has("t_end"))
-    for (const char* key : {"dt", "dt_max"})
-      if (sc.integrator.has(key) && !(sc.run["t_end"] / sc.integrator[key] <= kMaxSteps)) {
-        const YAML::Node it = root["integrator"];
-        v.error(it.IsMap() ? static_cast<const YAML::Node&>(it)[key] : YAML::Node(),
-                fmt::format("integrator.{}", key),
-                fmt::format("run.t_end / integrator.{} = {:g} / {:g} = {:.3g} steps, more than the "
-                            "{:g} a run may take (it would not end in weeks)",
-                            key, sc.run["t_end"], sc.integrator[key],
-                            sc.run["t_end"] / sc.integrator[key], kMaxSteps));
+  // Keys in strain units (G t) are converted into the keys in seconds they are
+  // given in place of once the domain, and so its shear rate G, is built. The
+  // resolved scenario states both; a file may give both only as it writes them
+  // (the time equal to strain / G).
+  struct StrainKey {
+    std::string section;  // "run" or "run.stop"
+    const char* strain;
+    const char* time;
+  };
+  std::vector<StrainKey> strain_keys;
+  for (const auto& [strain, time] :
+       {std::pair{"strain_end", "t_end"}, std::pair{"sample_strain", "sample_dt"}})
+    if (sc.run.has(strain)) strain_keys.push_back({"run", strain, time});
+  if (sc.run_stop && sc.run_stop->has("plateau_strain"))
+    strain_keys.push_back({"run.stop", "plateau_strain", "plateau_window"});
+  auto key_node = [&](const std::string& section, const char* key) {
+    const YAML::Node sec = section == "run" ? run_node : stop_node;
+    return sec.IsMap() ? static_cast<const YAML::Node&>(sec)[key] : YAML::Node();
+  };
+  auto convert_strain = [&](const Domain& domain) {
+    const double G = domain.shear_rate();
+    for (const auto& k : strain_keys) {
+      Params& p = k.section == "run" ? sc.run : *sc.run_stop;
+      YAML::Node r = k.section == "run" ? res["run"] : res["run"]["stop"];
+      const std::string spath = k.section + "." + k.strain, tpath = k.section + "." + k.time;
+      const YAML::Node at = key_node(k.section, k.strain);
+      if (!(G > 0 && std::isfinite(G))) {
+        v.error(at, spath,
+                fmt::format("strain units need a sheared domain, but domain '{}' "
+                            "has shear rate G = {:g} s^-1; give {} in seconds instead",
+                            sc.domain_kind, G, tpath));
+        continue;
       }
+      const double t = p[k.strain] / G;
+      if (key_node(k.section, k.time).IsDefined() && !(p[k.time] == t)) {
+        v.error(at, spath,
+                fmt::format("give {} or {}, not both ({} = {:.9g} s is not {} / G = {:.9g} s; "
+                            "both may be given only as a resolved scenario states them, equal)",
+                            tpath, spath, tpath, p[k.time], spath, t));
+        continue;
+      }
+      p.set(k.time, t);
+      r[k.time] = t;
+    }
+  };
+  // The limits on the run's length, on t_end and sample_dt in seconds (derived
+  // from strain units when the file gives those: `derived` says so).
+  auto check_run_length = [&](const std::string& derived) {
+    auto given = [&](const char* time, const char* strain) {
+      return sc.run.has(strain) ? std::pair{run_key(strain), fmt::format("run.{}", strain)}
+                                : std::pair{run_key(time), fmt::format("run.{}", time)};
+    };
+    if (sc.run.has("t_end") && sc.run.has("sample_dt")) {
+      const double t_end = sc.run["t_end"], dt = sc.run["sample_dt"];
+      const double samples = t_end / dt;
+      const auto [at, path] = given("sample_dt", "sample_strain");
+      if (dt > t_end)
+        v.error(at, path,
+                fmt::format("{:g} s exceeds run.t_end = {:g} s: the run would take no sample{}", dt,
+                            t_end, derived));
+      else if (!(samples <= kMaxSamples))
+        v.error(at, path,
+                fmt::format("run.t_end / run.sample_dt = {:g} / {:g} = {:.3g} samples, more than "
+                            "the {:g} a run may take (every sample is kept for the analysis){}",
+                            t_end, dt, samples, kMaxSamples, derived));
+    }
+    // A fixed step (dt), or the largest step of an adaptive one (dt_max), sets
+    // the fewest steps the run takes.
+    if (sc.run.has("t_end"))
+      for (const char* key : {"dt", "dt_max"})
+        if (sc.integrator.has(key) && !(sc.run["t_end"] / sc.integrator[key] <= kMaxSteps)) {
+          const YAML::Node it = root["integrator"];
+          v.error(it.IsMap() ? static_cast<const YAML::Node&>(it)[key] : YAML::Node(),
+                  fmt::format("integrator.{}", key),
+                  fmt::format("run.t_end / integrator.{} = {:g} / {:g} = {:.3g} steps, more than "
+                              "the {:g} a run may take (it would not end in weeks){}",
+                              key, sc.run["t_end"], sc.integrator[key],
+                              sc.run["t_end"] / sc.integrator[key], kMaxSteps, derived));
+        }
+    // The stop's window must hold two samples and fit in the run.
+    if (sc.run_stop && sc.run_stop->has("plateau_window") && sc.run.has("t_end") &&
+        sc.run.has("sample_dt")) {
+      const double w = (*sc.run_stop)["plateau_window"];
+      const bool strain = sc.run_stop->has("plateau_strain");
+      const char* key = strain ? "plateau_strain" : "plateau_window";
+      const YAML::Node at = key_node("run.stop", key);
+      if (w < sc.run["sample_dt"])
+        v.error(at, fmt::format("run.stop.{}", key),
+                fmt::format("a window of {:g} s is shorter than run.sample_dt = {:g} s: it would "
+                            "hold one sample{}",
+                            w, static_cast<double>(sc.run["sample_dt"]), derived));
+      else if (w > sc.run["t_end"])
+        v.error(at, fmt::format("run.stop.{}", key),
+                fmt::format("a window of {:g} s exceeds run.t_end = {:g} s: the stop could never "
+                            "fire{}",
+                            w, static_cast<double>(sc.run["t_end"]), derived));
+    }
+  };
+  if (strain_keys.empty()) check_run_length("");
 
   res["analysis"] = YAML::Node(YAML::NodeType::Map);
   sc.analysis = v.section(root["analysis"], "analysis", analysis_schema(), res["analysis"]);
@@ -690,9 +813,16 @@ Scenario parse_scenario(const std::string& text, const std::string& source,
   // are reported at the place that configures each.
   if (v.errors().empty()) {
     sc.medium = Medium::from(sc.material, sc.fluid);
-    compose(sc, [&](const std::string& path, std::size_t k, const std::exception& e) {
-      v.error(k < interaction_keys.size() ? interaction_keys[k] : root[path], path, e.what());
-    });
+    const Composition parts =
+        compose(sc, [&](const std::string& path, std::size_t k, const std::exception& e) {
+          v.error(k < interaction_keys.size() ? interaction_keys[k] : root[path], path, e.what());
+        });
+    if (!strain_keys.empty() && parts.domain) {
+      convert_strain(*parts.domain);
+      if (v.errors().empty())
+        check_run_length(
+            fmt::format(" (from strain units at G = {:g} s^-1)", parts.domain->shear_rate()));
+    }
   }
 
   if (!v.errors().empty()) {

@@ -1,6 +1,7 @@
 #pragma once
 #include <cstddef>
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -23,7 +24,14 @@ struct Scenario {
   std::vector<std::pair<std::string, Params>> interactions;  // in file order
   std::string integrator_kind;
   Params integrator;
+  // run.t_end and run.sample_dt in seconds; where the file gives them in strain
+  // units (run.strain_end, run.sample_strain: G t), converted with the domain's
+  // shear rate, and both are kept (and written into resolved_yaml).
   Params run;
+  // run.stop: when a run ends before run.t_end because n_p has levelled off
+  // (plateau_window in seconds, plateau_strain converted to it); empty when
+  // the file has no run.stop.
+  std::optional<Params> run_stop;
   Params analysis;                            // the kinetic analysis (MODEL.md §4)
   Params numerics;                            // how the forces are evaluated
   std::vector<std::string> plugin_libraries;  // as resolved paths
@@ -57,6 +65,7 @@ const char* builtin_scenario_text();
 
 // Schemas of the fixed sections, for `coagulum plugins` and the docs.
 Schema run_schema();
+Schema run_stop_schema();  // the keys of run.stop
 Schema analysis_schema();
 Schema numerics_schema();
 // The `integrator` section's own key, `kind` (the integrator plug-in's keys
