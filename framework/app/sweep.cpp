@@ -539,6 +539,7 @@ std::string record_yaml(const SweepRecord& r) {
   out << YAML::BeginMap;
   out << YAML::Key << "status" << YAML::Value << status_name(r.status);
   out << YAML::Key << "error" << YAML::Value << YAML::DoubleQuoted << r.error;
+  out << YAML::Key << "stop" << YAML::Value << YAML::DoubleQuoted << r.stop;
   out << YAML::Key << "wall_time" << YAML::Value << fmt::format("{}", r.wall_s);
   out << YAML::Key << "results" << YAML::Value << YAML::BeginMap;
   for (std::size_t q = 0; q < kSweepQuantities.size(); ++q) {
@@ -569,6 +570,7 @@ SweepRecord parse_record(const std::string& yaml) {
       }
     if (!found) throw Error(fmt::format("unknown status '{}'", s));
     r.error = n["error"].as<std::string>("");
+    r.stop = n["stop"].as<std::string>("");  // absent in the records of earlier versions
     r.wall_s = n["wall_time"].as<double>(0.0);
     const YAML::Node res = n["results"];
     for (std::size_t q = 0; q < kSweepQuantities.size(); ++q) {
@@ -591,7 +593,7 @@ std::string results_csv(const SweepPlan& plan, const std::vector<SweepRecord>& r
     h += ',';
     h += csv_field(k);
   }
-  h += ",status,n_runs,n_t_c";
+  h += ",status,stop,n_runs,n_t_c";
   for (const char* q : kSweepQuantities) {
     h += fmt::format(",{}", q);
     if (with_se.count(q)) h += fmt::format(",{}_se", q);
@@ -609,8 +611,8 @@ std::string results_csv(const SweepPlan& plan, const std::vector<SweepRecord>& r
       row += ',';
       row += csv_field(plan.value(i, k));
     }
-    row += fmt::format(",{},{},{}", status_name(r.status), finished(r.status) ? 1 : 0,
-                       r.status == SweepStatus::ok ? 1 : 0);
+    row += fmt::format(",{},{},{},{}", status_name(r.status), csv_field(r.stop),
+                       finished(r.status) ? 1 : 0, r.status == SweepStatus::ok ? 1 : 0);
     for (std::size_t q = 0; q < kSweepQuantities.size(); ++q) {
       row += ',';
       row += number(r.values[q]);
@@ -644,7 +646,7 @@ std::string results_csv(const SweepPlan& plan, const std::vector<SweepRecord>& r
       row += ',';
       row += csv_field(plan.value(idx.front(), k));
     }
-    row += fmt::format(",{},{},{}", status, n_fin, n_ok);
+    row += fmt::format(",{},,{},{}", status, n_fin, n_ok);
     for (std::size_t q = 0; q < kSweepQuantities.size(); ++q) {
       std::vector<double> xs;
       for (auto i : idx)
@@ -788,6 +790,7 @@ SweepRecord Sweep::execute(std::size_t i) const {
       r.status = SweepStatus::stopped;
       return r;
     }
+    r.stop = res.stop_reason;
     for (std::size_t q = 0; q < kSweepQuantities.size(); ++q) {
       const SummaryEntry* e = find_entry(res.summary, kSweepQuantities[q]);
       if (!e) continue;
@@ -834,8 +837,12 @@ void Sweep::record(std::size_t i, const SweepRecord& r, const std::string& who) 
   const double eta = elapsed / static_cast<double>(done_now_) * static_cast<double>(n - done);
   const auto& tc = r.values[quantity("t_c")];
   const auto& k11 = r.values[quantity("k11")];
-  log_->info("[{}/{}] {} seed={}: {}{}{} ({:.1f} s{}); ETA {}", done, n,
+  const auto& t_reached = r.values[quantity("t_reached")];
+  log_->info("[{}/{}] {} seed={}: {}{}{}{} ({:.1f} s{}); ETA {}", done, n,
              plan_.points[plan_.runs[i].point].name, plan_.runs[i].seed, status_name(r.status),
+             r.stop == "plateau" && t_reached
+                 ? fmt::format(", n_p levelled off at t = {:.4g} s", *t_reached)
+                 : "",
              tc ? fmt::format(", t_c = {:.4g} s", *tc) : "",
              k11 ? fmt::format(", k11 = {:.4g} m^3/s", *k11) : "", r.wall_s,
              who.empty() ? "" : ", " + who, done == n ? "0s" : duration_text(eta));

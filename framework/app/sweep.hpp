@@ -75,6 +75,9 @@ inline constexpr std::array<const char*, 8> kSweepQuantities = {
 struct SweepRecord {
   SweepStatus status = SweepStatus::pending;
   std::string error;  // why it failed (failed), why t_c is missing (not_reached)
+  // Why a finished run ended (its summary's stop_reason): "t_end" or
+  // "plateau" (run.stop); empty when it did not finish.
+  std::string stop;
   double wall_s = 0;  // wall time of the run (all its sessions)
   std::array<std::optional<double>, kSweepQuantities.size()> values{};
   std::vector<std::string> sets;  // what the run was made with (to tell a stale record)

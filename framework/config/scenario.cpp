@@ -685,8 +685,9 @@ Scenario parse_scenario(const std::string& text, const std::string& source,
   auto run_key = [&](const char* key) {
     return run_node.IsMap() ? static_cast<const YAML::Node&>(run_node)[key] : YAML::Node();
   };
+  // (run_key gives a defined null node where `run` is not a mapping.)
   const YAML::Node stop_node = run_key("stop");
-  if (stop_node.IsDefined()) {
+  if (run_node.IsMap() && stop_node.IsDefined()) {
     res["run"]["stop"] = YAML::Node(YAML::NodeType::Map);
     sc.run_stop = v.section(stop_node, "run.stop", run_stop_schema(), res["run"]["stop"]);
     auto given = [&](const char* key) {
@@ -717,6 +718,10 @@ Scenario parse_scenario(const std::string& text, const std::string& source,
     const YAML::Node sec = section == "run" ? run_node : stop_node;
     return sec.IsMap() ? static_cast<const YAML::Node&>(sec)[key] : YAML::Node();
   };
+  auto key_given = [&](const std::string& section, const char* key) {
+    const YAML::Node sec = section == "run" ? run_node : stop_node;
+    return sec.IsMap() && static_cast<const YAML::Node&>(sec)[key].IsDefined();
+  };
   auto convert_strain = [&](const Domain& domain) {
     const double G = domain.shear_rate();
     for (const auto& k : strain_keys) {
@@ -732,7 +737,7 @@ Scenario parse_scenario(const std::string& text, const std::string& source,
         continue;
       }
       const double t = p[k.strain] / G;
-      if (key_node(k.section, k.time).IsDefined() && !(p[k.time] == t)) {
+      if (key_given(k.section, k.time) && !(p[k.time] == t)) {
         v.error(at, spath,
                 fmt::format("give {} or {}, not both ({} = {:.9g} s is not {} / G = {:.9g} s; "
                             "both may be given only as a resolved scenario states them, equal)",
