@@ -255,13 +255,17 @@ TEST_CASE("a coagulating scene stops when n_p has levelled off - before t_end") 
     const std::string file = dir.sub("long.yaml");
     std::ofstream(file) << test::kTiny;
     const std::string sets = fmt::format("--set '{}' --set '{}'", kLongRun, kStop);
-    const auto [rc, out] = run_cli(fmt::format("run {} {} --out {}", file, sets, dir.sub("cli")));
+    const auto fresh = run_cli(fmt::format("run {} {} --out {}", file, sets, dir.sub("cli")));
+    const int rc = fresh.first;
+    const std::string out = fresh.second;
     INFO(out);
     CHECK(rc == 0);
     CHECK(contains(out, "n_p has levelled off, the run stops at t = "));
     CHECK(contains(out, "stop_reason: plateau"));
-    const auto [rc2, out2] =
+    const auto resumed =
         run_cli(fmt::format("run {} {} --out {} --resume", file, sets, dir.sub("cli")));
+    const int rc2 = resumed.first;
+    const std::string out2 = resumed.second;
     INFO(out2);
     CHECK(rc2 == 0);
     CHECK(contains(out2, "the run had stopped at t = "));

@@ -34,7 +34,6 @@ const Params& Scenario::interaction(const std::string& name) const {
 }
 
 Schema run_schema() {
-  const double inf = std::numeric_limits<double>::infinity();
   Schema s;
   s.params = {positive("t_end", "s", 1e-6, "simulated time to reach"),
               positive("sample_dt", "s", 4e-10, "sampling interval")};
@@ -47,8 +46,11 @@ Schema run_schema() {
   frames.integer = true;
   s.params.push_back(every);
   s.params.push_back(frames);
-  // In strain units (G t, with G the domain's shear rate): given in place of
-  // t_end and sample_dt, which are derived from them.
+  return s;
+}
+
+Schema run_strain_schema() {
+  const double inf = std::numeric_limits<double>::infinity();
   ParamSpec strain_end = optional_ranged("strain_end", "-", 0, inf,
                                          "run length in strain units G t, in place of t_end "
                                          "(t_end = strain_end / G)");
@@ -57,8 +59,8 @@ Schema run_schema() {
                                             "sampling interval in strain units G t, in place of "
                                             "sample_dt (sample_dt = sample_strain / G)");
   sample_strain.min_exclusive = true;
-  s.params.push_back(strain_end);
-  s.params.push_back(sample_strain);
+  Schema s;
+  s.params = {strain_end, sample_strain};
   return s;
 }
 
@@ -680,11 +682,39 @@ Scenario parse_scenario(const std::string& text, const std::string& source,
   }
 
   res["run"] = YAML::Node(YAML::NodeType::Map);
-  sc.run = v.section(root["run"], "run", run_schema(), res["run"], {"stop"});
+  const std::set<std::string> run_own = {"strain_end", "sample_strain", "stop"};
+  sc.run = v.section(root["run"], "run", run_schema(), res["run"], run_own);
   const YAML::Node run_node = root["run"];
   auto run_key = [&](const char* key) {
     return run_node.IsMap() ? static_cast<const YAML::Node&>(run_node)[key] : YAML::Node();
   };
+  // The keys in strain units, given in place of keys of run_schema(), have a
+  // schema of their own (they have no default).
+  for (const ParamSpec& spec : run_strain_schema().params) {
+    const YAML::Node n = run_node.IsMap() ? run_key(spec.name.c_str()) : YAML::Node();
+    if (!run_node.IsMap() || !n.IsDefined()) continue;
+    const std::string path = "run." + spec.name;
+    double x = 0;
+    if (!n.IsScalar()) {
+      v.error(place(run_node, spec.name), path,
+              fmt::format("expected a number (dimensionless), got {}", node_type(n)));
+      continue;
+    }
+    try {
+      x = n.as<double>();
+    } catch (const YAML::Exception&) {
+      v.error(n, path, fmt::format("expected a number (dimensionless), got '{}'", n.Scalar()));
+      continue;
+    }
+    if (!spec.in_range(x)) {
+      v.error(n, path,
+              fmt::format("{} is out of range: expected a value in {} ({})", n.Scalar(),
+                          spec.range_text(), spec.doc));
+      continue;
+    }
+    sc.run.set(spec.name, x);
+    res["run"][spec.name] = x;
+  }
   // (run_key gives a defined null node where `run` is not a mapping.)
   const YAML::Node stop_node = run_key("stop");
   if (run_node.IsMap() && stop_node.IsDefined()) {

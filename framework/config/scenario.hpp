@@ -65,7 +65,10 @@ const char* builtin_scenario_text();
 
 // Schemas of the fixed sections, for `coagulum plugins` and the docs.
 Schema run_schema();
-Schema run_stop_schema();  // the keys of run.stop
+// The keys of `run` in strain units (strain_end, sample_strain), each given in
+// place of a key of run_schema(); and the keys of run.stop.
+Schema run_strain_schema();
+Schema run_stop_schema();
 Schema analysis_schema();
 Schema numerics_schema();
 // The `integrator` section's own key, `kind` (the integrator plug-in's keys
