@@ -164,37 +164,28 @@ class Verlet final : public Integrator {
   // The drag alone over dt, exactly, at the particles' current positions;
   // with thermal noise, the Ornstein-Uhlenbeck step with the normals of `step`.
   void relax(Scene& scene, double dt, std::uint64_t step) const {
-    if (scene.thermal()) return relax_thermal(scene, dt, step);
-    const Scene::LinearDrag d = scene.linear_drag();
-    const double ev = std::exp(-dt * d.c_v / m_), ew = std::exp(-dt * d.c_w / I_);
-    const Domain& dom = scene.domain();
-    const double w_F = dom.fluid_rotation();
-    State& s = scene.state;
-    double u0 = 0;
-    const bool linear = dom.linear_shear_flow(u0);
-    const double G = dom.shear_rate();
-    const std::size_t n = s.size();
-#pragma omp parallel for schedule(static) if (kParallel <= n && linear)
-    for (std::size_t i = 0; i < n; ++i) {
-      double ux = G * s.y[i] + u0, uy = 0;
-      if (!linear) dom.fluid_velocity(s.x[i], s.y[i], ux, uy);
-      s.vx[i] = ux + (s.vx[i] - ux) * ev;
-      s.vy[i] = uy + (s.vy[i] - uy) * ev;
-      s.omega[i] = w_F + (s.omega[i] - w_F) * ew;
-    }
+    if (scene.thermal())
+      relax_with<true>(scene, dt, step);
+    else
+      relax_with<false>(scene, dt, step);
   }
-  // The exact Ornstein-Uhlenbeck step over dt: the relaxation of relax() plus
-  // the thermal kick whose variance (1 - c^2) kT/m keeps the velocity
-  // relative to the flow at kT/m per component (and the spin likewise).
-  void relax_thermal(Scene& scene, double dt, std::uint64_t step) const {
-    const ThermalNoise& noise = *scene.thermal();
+  // The relaxation v <- u + (v - u) c, c = exp(-dt c_v/m) (the spin likewise),
+  // and with Thermal the thermal kick whose variance (1 - c^2) kT/m keeps the
+  // velocity relative to the flow at kT/m per component (the spin at kT/I).
+  template <bool Thermal>
+  void relax_with(Scene& scene, double dt, std::uint64_t step) const {
     const Scene::LinearDrag d = scene.linear_drag();
-    if (!(d.c_v > 0))
-      throw Error("verlet: thermal noise needs the translational drag (stokes_drag) it belongs to");
+    const ThermalNoise* noise = scene.thermal();
+    double sv = 0, sw = 0;
+    if constexpr (Thermal) {
+      if (!(d.c_v > 0))
+        throw Error(
+            "verlet: thermal noise needs the translational drag (stokes_drag) it belongs to");
+      const double kT = noise->kT();
+      sv = std::sqrt(-std::expm1(-2 * dt * d.c_v / m_) * kT / m_);
+      sw = std::sqrt(-std::expm1(-2 * dt * d.c_w / I_) * kT / I_);
+    }
     const double ev = std::exp(-dt * d.c_v / m_), ew = std::exp(-dt * d.c_w / I_);
-    const double kT = noise.kT();
-    const double sv = std::sqrt(-std::expm1(-2 * dt * d.c_v / m_) * kT / m_);
-    const double sw = std::sqrt(-std::expm1(-2 * dt * d.c_w / I_) * kT / I_);
     const Domain& dom = scene.domain();
     const double w_F = dom.fluid_rotation();
     State& s = scene.state;
@@ -206,11 +197,17 @@ class Verlet final : public Integrator {
     for (std::size_t i = 0; i < n; ++i) {
       double ux = G * s.y[i] + u0, uy = 0;
       if (!linear) dom.fluid_velocity(s.x[i], s.y[i], ux, uy);
-      double xi[3];
-      noise.normals(step, static_cast<std::uint32_t>(i), xi, 3);
-      s.vx[i] = ux + (s.vx[i] - ux) * ev + sv * xi[0];
-      s.vy[i] = uy + (s.vy[i] - uy) * ev + sv * xi[1];
-      s.omega[i] = w_F + (s.omega[i] - w_F) * ew + sw * xi[2];
+      if constexpr (Thermal) {
+        double xi[3];
+        noise->normals(step, static_cast<std::uint32_t>(i), xi, 3);
+        s.vx[i] = ux + (s.vx[i] - ux) * ev + sv * xi[0];
+        s.vy[i] = uy + (s.vy[i] - uy) * ev + sv * xi[1];
+        s.omega[i] = w_F + (s.omega[i] - w_F) * ew + sw * xi[2];
+      } else {
+        s.vx[i] = ux + (s.vx[i] - ux) * ev;
+        s.vy[i] = uy + (s.vy[i] - uy) * ev;
+        s.omega[i] = w_F + (s.omega[i] - w_F) * ew;
+      }
     }
   }
   void prime(Scene& scene) {

@@ -15,7 +15,7 @@ set:
   run.strain_end: 40
   run.sample_strain: 0.01
   run.trajectory_every: 100
-  run.stop: { plateau_strain: 5, plateau_tolerance: 0.02, min_rise: 0.5 }
+  run.stop: { plateau_strain: 10, plateau_tolerance: 0.02, min_rise: 0.5 }
 seeds: 3
 points:
   - grid: { domain.G: [6.4e4, 1.6e5, 4.0e5, 9.0e5] }

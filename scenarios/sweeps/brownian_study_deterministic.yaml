@@ -13,7 +13,7 @@ set:
   integrator.dt: 2e-10
   integrator.max_dt_omega: 1.5
   run.trajectory_every: 100
-  run.stop: { plateau_strain: 5, plateau_tolerance: 0.02, min_rise: 0.5 }
+  run.stop: { plateau_strain: 10, plateau_tolerance: 0.02, min_rise: 0.5 }
 seeds: 3
 points:
   - grid: { domain.G: [6.4e4] }
