@@ -292,6 +292,7 @@ void characteristic_time(const std::vector<double>& t, const std::vector<double>
   std::size_t f = n;
   while (f > 0 && t[f - 1] >= t.back() - D) --f;
   f = std::min(f, n >= 3 ? n - 3 : std::size_t{0});
+  k.t_c_awaits_plateau = true;
   if (i_hi >= n || f <= growth.back())
     return fail("the run ends before n_p levels off (no plateau after the growth window)");
   std::vector<std::size_t> tail;
@@ -303,6 +304,7 @@ void characteristic_time(const std::vector<double>& t, const std::vector<double>
         "{:.3g} s^-1)",
         pl.b, p.plateau_slope_fraction, gl.b));
   k.t_c_reached = true;
+  k.t_c_awaits_plateau = false;
   k.t_c_note.clear();
 }
 

@@ -80,7 +80,10 @@ struct Kinetics {
   // run did not reach the plateau it holds their (provisional) intersection;
   // NaN when no intersection exists. Trust it only when t_c_reached.
   double t_c = 0;
-  std::string t_c_note;         // why t_c was not reached (empty when it was)
+  std::string t_c_note;  // why t_c was not reached (empty when it was)
+  // t_c not reached only because the run ends before n_p levels off after
+  // its growth (a longer run may reach it); run.stop waits for this to clear.
+  bool t_c_awaits_plateau = false;
   double t_c11 = 0;             // eq 25, s (+inf when k11 = 0)
   double Pe = 0;                // 3 pi R_p^3 eta_F G / kT
   double k11_smoluchowski = 0;  // eq 24, 32 R_p^3 G / 3

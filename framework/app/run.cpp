@@ -186,9 +186,16 @@ RunResult run_in(const Scenario& sc, const RunOptions& opt) {
     plateau_rule = PlateauRule{(*sc.run_stop)["plateau_window"],
                                (*sc.run_stop)["plateau_tolerance"], (*sc.run_stop)["min_rise"]};
   PlateauCheck plateau;  // at the last sample
+  // The rule of run.stop, and the kinetic analysis agreeing that n_p has
+  // levelled off after its growth (else the stop would leave t_c unreached
+  // where a little more run reaches it); the analysis runs only once the
+  // rule holds.
   auto levelled_off = [&] {
     if (!plateau_rule) return false;
     plateau = check_plateau(series, n, *plateau_rule, time_tolerance(sc));
+    if (plateau.reached &&
+        analyze_kinetics(series, analysis.inputs, analysis.params).t_c_awaits_plateau)
+      plateau.reached = false;
     return plateau.reached;
   };
   if (in_strain)
