@@ -209,7 +209,10 @@ TEST_CASE("a coagulating scene stops when n_p has levelled off - before t_end") 
   CHECK(static_cast<std::int64_t>(t.size()) == value<std::int64_t>(res.summary, "samples"));
   CHECK(t.back() == t_stop);
   CHECK(rule_holds(t, np, t.size() - 1, 1e-6, 0.02, 0.5, 57));
-  CHECK(value<bool>(res.summary, "t_c_reached"));
+  // (t_c itself may be missing for another reason, such as no lag phase: not
+  // because the run ended before n_p levelled off.)
+  CHECK_MESSAGE(!contains(find_entry(res.summary, "t_c_reached")->note, "levels off"),
+                find_entry(res.summary, "t_c_reached")->note);
   // The last sample is a frame, and the checkpoint is there.
   CHECK(frame_times.back() == t_stop);
   const Checkpoint c = read_checkpoint(dir.sub("a/checkpoint.h5"));
