@@ -37,9 +37,7 @@ inline Counter philox4x32_10(Counter c, Key k) {
 
 // A 32-bit word as a uniform number in the open interval (0, 1): the centre
 // of one of 2^32 equal bins, so never 0 (log is finite) and never 1.
-inline double open_uniform(std::uint32_t w) {
-  return (static_cast<double>(w) + 0.5) * 0x1p-32;
-}
+inline double open_uniform(std::uint32_t w) { return (static_cast<double>(w) + 0.5) * 0x1p-32; }
 
 // Two independent standard normals from two words (Box-Muller). The largest
 // magnitude reachable is sqrt(-2 ln(2^-33)) = 6.76.
