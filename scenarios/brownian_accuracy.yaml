@@ -1,11 +1,10 @@
 # The stochastic scheme's accuracy study (docs/accuracy.md, scripts/brownian_accuracy):
 # a quiescent suspension (G = 0) at phi = 0.3 with the double-layer
 # repulsion of the paper's psi0 = -40 mV (Debye length 5 nm, no van der
-# Waals and no contact model, so that nothing aggregates), hydration walls,
-# the fluid terms and thermal noise; no wall terms (the walls are crossed by
-# nothing in the few tens of nm a particle diffuses here, and a hydration
-# wall's 0.3 nm decay would make the estimator below one of rare wall
-# encounters). Every conservative force is a gradient:
+# Waals and no contact model, so that nothing aggregates), the fluid terms
+# and thermal noise; no wall terms (a particle diffuses about 0.1 um over the
+# whole study, against a 2 um high cell, and a hydration wall's 0.3 nm decay
+# would make the estimator below one of rare wall encounters). Every conservative force is a gradient:
 # the configurational temperature <|F|^2>/<laplacian U> is defined.
 scenario: brownian_accuracy
 seed: 21
