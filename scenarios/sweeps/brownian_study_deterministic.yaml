@@ -1,7 +1,8 @@
 # The low-shear study of docs/results.md ("Brownian motion and seeds"), without
 # the noise: scenarios/paper_fig3.yaml with the integrator of the Brownian runs
 # (verlet, drag: exact, dt = 2e-10 s), in the same cell (3.43 um x 1.71 um,
-# N = 300), the same G, run lengths (40 strain units), sampling (0.01 strain)
+# N = 300), the same G, runs of 40 strain units (the Brownian sweeps were then
+# continued to 80), the same sampling (0.01 strain)
 # and stop rule as brownian_study.yaml, three seeds per G. paper_fig3.yaml gives
 # its run in seconds, so each G is a block of its own; G = 6.4e4 s^-1 comes last
 # (the costliest, and the one the 4000-particle run of docs/results.md answers).

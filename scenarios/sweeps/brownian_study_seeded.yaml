@@ -10,7 +10,7 @@ set:
   domain.L: 3.43e-6
   initial.doublets: 2
   initial.triplets: 2
-  run.strain_end: 40
+  run.strain_end: 80
   run.sample_strain: 0.01
   run.trajectory_every: 100
   run.stop: { plateau_strain: 10, plateau_tolerance: 0.02, min_rise: 0.5 }
