@@ -3,15 +3,11 @@
 // its summary, its resume and its record in a sweep.
 #include <doctest/doctest.h>
 #include <fmt/format.h>
-#include <sys/wait.h>
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
-#include <array>
-#include <cstdio>
 #include <filesystem>
 #include <fstream>
-#include <memory>
 #include <string>
 #include <vector>
 
@@ -22,6 +18,7 @@
 #include "framework/config/scenario.hpp"
 #include "framework/io/h5md.hpp"
 #include "framework/io/summary.hpp"
+#include "tests/cli.hpp"
 #include "tests/run_support.hpp"
 #include "tests/support.hpp"
 
@@ -74,16 +71,6 @@ bool rule_holds(const std::vector<double>& t, const std::vector<std::int64_t>& n
     }
   return hi > 0 && static_cast<double>(np[k] - np[0]) >= min_rise * N &&
          static_cast<double>(hi - lo) <= tol * static_cast<double>(hi);
-}
-
-std::pair<int, std::string> run_cli(const std::string& args) {
-  const std::string cmd = std::string(COAGULUM_EXE) + " " + args + " 2>&1";
-  std::unique_ptr<FILE, int (*)(FILE*)> p(::popen(cmd.c_str(), "r"), ::pclose);
-  std::string out;
-  std::array<char, 4096> buf{};
-  while (std::fgets(buf.data(), buf.size(), p.get())) out += buf.data();
-  const int status = ::pclose(p.release());
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
 }
 
 }  // namespace
@@ -258,17 +245,18 @@ TEST_CASE("a coagulating scene stops when n_p has levelled off - before t_end") 
     const std::string file = dir.sub("long.yaml");
     std::ofstream(file) << test::kTiny;
     const std::string sets = fmt::format("--set '{}' --set '{}'", kLongRun, kStop);
-    const auto fresh = run_cli(fmt::format("run {} {} --out {}", file, sets, dir.sub("cli")));
-    const int rc = fresh.first;
-    const std::string out = fresh.second;
+    const test::Cli fresh =
+        test::cli(fmt::format("run {} {} --out {}", file, sets, dir.sub("cli")));
+    const int rc = fresh.status;
+    const std::string out = fresh.out;
     INFO(out);
     CHECK(rc == 0);
     CHECK(contains(out, "n_p has levelled off, the run stops at t = "));
     CHECK(contains(out, "stop_reason: plateau"));
-    const auto resumed =
-        run_cli(fmt::format("run {} {} --out {} --resume", file, sets, dir.sub("cli")));
-    const int rc2 = resumed.first;
-    const std::string out2 = resumed.second;
+    const test::Cli resumed =
+        test::cli(fmt::format("run {} {} --out {} --resume", file, sets, dir.sub("cli")));
+    const int rc2 = resumed.status;
+    const std::string out2 = resumed.out;
     INFO(out2);
     CHECK(rc2 == 0);
     CHECK(contains(out2, "the run had stopped at t = "));
