@@ -308,7 +308,7 @@ std::string profile_phases(Scene& scene, const Scenario& sc, const std::function
   j.num("neighbor_builds_per_step", builds_per_step);
   j.num("neighbor_per_step_s", builds_per_step * t_build);
   j.num("integrator_and_rest_s", t_rest);
-  j.integer("neighbor_pairs", static_cast<long long>(scene.neighbors().pairs()));
+  j.integer("neighbor_pairs", static_cast<long long>(scene.neighbor_pairs()));
   return j.text();
 }
 
@@ -435,7 +435,7 @@ int main(int argc, char** argv) {
     integ->advance_to(*scene, scene->state.t + dt);
     std::vector<Window> windows;
     for (int r = 0; r < repeat; ++r) {
-      const std::uint64_t b0 = scene->neighbors().builds();
+      const std::uint64_t b0 = scene->neighbor_builds();
       const double t_end = scene->state.t + static_cast<double>(per) * dt;
       const auto t0 = Clock::now();
       integ->advance_to(*scene, t_end);
@@ -443,7 +443,7 @@ int main(int argc, char** argv) {
       w.wall_s = seconds_since(t0);
       w.steps = per;
       w.rate = static_cast<double>(n) * static_cast<double>(per) / w.wall_s;
-      w.builds = scene->neighbors().builds() - b0;
+      w.builds = scene->neighbor_builds() - b0;
       windows.push_back(w);
     }
     std::vector<double> rates;
@@ -467,7 +467,7 @@ int main(int argc, char** argv) {
     j.num("ns_per_particle_step", 1e9 / best);
     j.num("neighbor_builds_per_step",
           static_cast<double>(builds) / static_cast<double>(per * repeat));
-    j.integer("neighbor_pairs", static_cast<long long>(scene->neighbors().pairs()));
+    j.integer("neighbor_pairs", static_cast<long long>(scene->neighbor_pairs()));
     j.integer("contacts", static_cast<long long>(scene->contacts().size()));
     j.integer("particles_in_contact", static_cast<long long>(particles_in_contact(*scene)));
     j.num("t_end", scene->state.t);

@@ -1,7 +1,6 @@
 // shear_cell_2d: periodic in x, walls at y = 0 (fixed) and y = L/2 (moving),
 // linear shear flow with zero velocity at y = R_p (MODEL.md §2).
 #include <fmt/format.h>
-#include <unistd.h>
 
 #include <algorithm>
 #include <cmath>
@@ -13,32 +12,11 @@
 #include "framework/api/domain.hpp"
 #include "framework/api/error.hpp"
 #include "framework/api/registry.hpp"
+#include "framework/engine/capacity.hpp"
 #include "framework/engine/cell_grid.hpp"
 
 namespace coagulum {
 namespace {
-
-// Particles are indexed by 32 bits (neighbour list, contacts, aggregates).
-constexpr double kMaxParticles = 4294967295.0;
-// Memory a run takes per particle, roughly: the peak resident size grows by
-// about 280 bytes a particle with verlet and 920 with adams (the state,
-// forces, neighbour list, contacts, cell grids; the solver's copies of the
-// state), measured from 1e5 to 4e5 particles on 2 threads; each further
-// thread adds a 24-byte copy of the forces.
-constexpr double kBytesPerParticle = 2048;
-
-double physical_memory() {
-  const long pages = ::sysconf(_SC_PHYS_PAGES), page = ::sysconf(_SC_PAGESIZE);
-  return pages > 0 && page > 0 ? static_cast<double>(pages) * static_cast<double>(page)
-                               : std::numeric_limits<double>::infinity();
-}
-
-std::string bytes_text(double b) {
-  const char* unit[] = {"B", "KiB", "MiB", "GiB", "TiB", "PiB", "EiB"};
-  int k = 0;
-  for (; k < 6 && b >= 1024; ++k) b /= 1024;
-  return fmt::format("{:.3g} {}", b, unit[k]);
-}
 
 class ShearCell2d final : public Domain {
  public:
@@ -48,25 +26,11 @@ class ShearCell2d final : public Domain {
       throw Error(
           fmt::format("L = {:g} m leaves no room for a particle of radius {:g} m", L_, m.R_p));
     const double n = phi_ * L_ * H_ / (pi * m.R_p * m.R_p);
-    const std::string made = fmt::format(
-        "domain.L = {:g} m, domain.phi = {:g} and material.R_p = {:g} m make", L_, phi_, m.R_p);
-    if (!(n <= kMaxParticles))
-      throw Error(
-          fmt::format("{} {:.3g} particles (phi L^2/2 / (pi R_p^2)), more than the {:.0f} "
-                      "the program can index",
-                      made, n, kMaxParticles));
-    n_ = static_cast<std::size_t>(std::llround(n));
-    if (n_ == 0)
-      throw Error(
-          fmt::format("{} {:.3g} particles (phi L^2/2 / (pi R_p^2)), which rounds to none; "
-                      "raise domain.phi or domain.L",
-                      made, n));
-    const double need = static_cast<double>(n_) * kBytesPerParticle, have = physical_memory();
-    if (need > have)
-      throw Error(
-          fmt::format("{} {} particles, which need about {} of memory (about {} each), "
-                      "more than this machine's {}",
-                      made, n_, bytes_text(need), bytes_text(kBytesPerParticle), bytes_text(have)));
+    n_ = checked_particle_count(
+        n,
+        fmt::format("domain.L = {:g} m, domain.phi = {:g} and material.R_p = {:g} m make", L_, phi_,
+                    m.R_p),
+        "phi L^2/2 / (pi R_p^2)", "domain.L");
   }
 
   std::size_t count() const { return n_; }

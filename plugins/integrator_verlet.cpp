@@ -100,7 +100,8 @@ class Verlet final : public Integrator {
                        : "drag: explicit has no stochastic step; set integrator.drag: exact";
   }
 
-  // [primed, N, H, fx(N), fy(N), torque(N), rate(H)]: the forces and history
+  // [primed, N, H, fx(N), fy(N), torque(N), rate(H)] and in 3D
+  // [..., rate(H), fz(N), torque_x(N), torque_y(N)]: the forces and history
   // rates of the last evaluation, which the next step's first half-kick uses.
   std::vector<double> save_state() const override {
     const auto n = static_cast<std::size_t>(f_.fx.size());
@@ -110,6 +111,11 @@ class Verlet final : public Integrator {
     d.insert(d.end(), f_.fy.data(), f_.fy.data() + n);
     d.insert(d.end(), f_.torque.data(), f_.torque.data() + n);
     d.insert(d.end(), rate_.begin(), rate_.end());
+    if (f_.fz.size() > 0) {
+      d.insert(d.end(), f_.fz.data(), f_.fz.data() + n);
+      d.insert(d.end(), f_.torque_x.data(), f_.torque_x.data() + n);
+      d.insert(d.end(), f_.torque_y.data(), f_.torque_y.data() + n);
+    }
     return d;
   }
   void restore_state(const std::vector<double>& d, std::uint64_t steps) override {
@@ -117,20 +123,29 @@ class Verlet final : public Integrator {
     primed_ = false;
     if (d.size() < 3 || d[0] == 0.0) return;
     const auto n = static_cast<std::size_t>(d[1]), h = static_cast<std::size_t>(d[2]);
-    if (d.size() != 3 + 3 * n + h) throw Error("verlet: the saved integrator state is malformed");
-    f_.reset(n);
+    const bool three_d = d.size() == 3 + 6 * n + h && n > 0;
+    if (d.size() != 3 + 3 * n + h && !three_d)
+      throw Error("verlet: the saved integrator state is malformed");
+    f_.reset(n, three_d ? 3 : 2);
     const double* p = d.data() + 3;
     std::copy(p, p + n, f_.fx.data());
     std::copy(p + n, p + 2 * n, f_.fy.data());
     std::copy(p + 2 * n, p + 3 * n, f_.torque.data());
     rate_.assign(p + 3 * n, p + 3 * n + h);
+    if (three_d) {
+      const double* q = p + 3 * n + h;
+      std::copy(q, q + n, f_.fz.data());
+      std::copy(q + n, q + 2 * n, f_.torque_x.data());
+      std::copy(q + 2 * n, q + 3 * n, f_.torque_y.data());
+    }
     primed_ = true;
   }
 
  private:
   // The sum of every entry of the state: not finite when any is not.
   static double state_sum(const State& s) {
-    return s.x.sum() + s.y.sum() + s.vx.sum() + s.vy.sum() + s.omega.sum();
+    return s.x.sum() + s.y.sum() + s.vx.sum() + s.vy.sum() + s.omega.sum() + s.z.sum() +
+           s.vz.sum() + s.omega_x.sum() + s.omega_y.sum();
   }
   // v += h F/m, w += h M/I.
   void kick(State& s, double h) const {
@@ -148,6 +163,19 @@ class Verlet final : public Integrator {
       vy[i] += a * fy[i];
       w[i] += b * tq[i];
     }
+    if (!s.three_d()) return;
+    double* vz = s.vz.data();
+    double* wx = s.omega_x.data();
+    double* wy = s.omega_y.data();
+    const double* fz = f_.fz.data();
+    const double* tqx = f_.torque_x.data();
+    const double* tqy = f_.torque_y.data();
+#pragma omp parallel for schedule(static) if (kParallel <= n)
+    for (std::size_t i = 0; i < n; ++i) {
+      vz[i] += a * fz[i];
+      wx[i] += b * tqx[i];
+      wy[i] += b * tqy[i];
+    }
   }
   static void drift(State& s, double dt) {
     const std::size_t n = s.size();
@@ -160,6 +188,11 @@ class Verlet final : public Integrator {
       x[i] += dt * vx[i];
       y[i] += dt * vy[i];
     }
+    if (!s.three_d()) return;
+    double* z = s.z.data();
+    const double* vz = s.vz.data();
+#pragma omp parallel for schedule(static) if (kParallel <= n)
+    for (std::size_t i = 0; i < n; ++i) z[i] += dt * vz[i];
   }
   // The drag alone over dt, exactly, at the particles' current positions;
   // with thermal noise, the Ornstein-Uhlenbeck step with the normals of `step`.
@@ -193,6 +226,25 @@ class Verlet final : public Integrator {
     const bool linear = dom.linear_shear_flow(u0);
     const double G = dom.shear_rate();
     const std::size_t n = s.size();
+    if (s.three_d()) {
+      // The flow has no z component and rotates about z alone.
+#pragma omp parallel for schedule(static) if (kParallel <= n)
+      for (std::size_t i = 0; i < n; ++i) {
+        if constexpr (Thermal) {
+          // Six normals per particle: the first three are those the loop
+          // below draws for vx, vy and omega (the stream's first block).
+          double xi[6];
+          noise->normals(step, static_cast<std::uint32_t>(i), xi, 6);
+          s.vz[i] = s.vz[i] * ev + sv * xi[3];
+          s.omega_x[i] = s.omega_x[i] * ew + sw * xi[4];
+          s.omega_y[i] = s.omega_y[i] * ew + sw * xi[5];
+        } else {
+          s.vz[i] *= ev;
+          s.omega_x[i] *= ew;
+          s.omega_y[i] *= ew;
+        }
+      }
+    }
 #pragma omp parallel for schedule(static) if (kParallel <= n && linear)
     for (std::size_t i = 0; i < n; ++i) {
       double ux = G * s.y[i] + u0, uy = 0;

@@ -8,14 +8,15 @@
 namespace coagulum {
 namespace {
 
-class NormalDissipation final : public ContactTerm {
+class NormalDissipation final : public ContactTermFor<NormalDissipation> {
  public:
   // The schema makes alpha_f and restitution exclude each other, and fills in
   // alpha_f when neither is given.
   NormalDissipation(const Params& p, const Medium&)
       : alpha_(p.has("restitution") ? tsuji_alpha(p["restitution"]) : p["alpha_f"]) {}
-  void add(const ContactGeom& g, const ContactConstants& c, const PairKinematics& k, const double*,
-           PairForce& out) const override {
+  template <int D>
+  void add_d(const ContactGeom& g, const ContactConstants& c, const Kinematics<D>& k, const double*,
+             ContactForce<D>& out) const {
     out.Fn += alpha_ * std::sqrt(c.m_star * g.k_N) * k.vn;  // eq 18-19
   }
 

@@ -1,6 +1,6 @@
 // rolling: rolling resistance by a spring that saturates at theta_crit R*,
-// after Marshall (§5). History: the rolling displacement xi_R along t.
-#include <algorithm>
+// after Marshall (§5, §8). History: the rolling displacement xi_R in the
+// tangent plane (its component along t in 2D, a 3-vector in 3D).
 #include <cmath>
 
 #include "framework/api/registry.hpp"
@@ -8,29 +8,44 @@
 namespace coagulum {
 namespace {
 
-class Rolling final : public ContactTerm {
+class Rolling final : public ContactTermFor<Rolling> {
  public:
   Rolling(const Params& p, const Medium& m) : xi_crit_(p["theta_crit"] * m.R_star()) {}
-  int history_size() const override { return 1; }
+  int history_size(int dim) const override { return dim == 3 ? 3 : 1; }
 
   // k_R = 4 F_C (a/a0)^(3/2) is a force, so the resisting couple is k_R xi_R
-  // itself (N m, the Dominik-Tielens form): +k_R xi_R on i, -k_R xi_R on j. With
-  // xi_R growing at v_L = -R* (Omega_i - Omega_j), it opposes relative rotation.
-  void add(const ContactGeom& g, const ContactConstants& c, const PairKinematics&, const double* xi,
-           PairForce& out) const override {
+  // itself (N m, the Dominik-Tielens form): +k_R n x xi_R on i, -k_R n x xi_R
+  // on j (in 2D n x xi = xi along z). With xi_R growing at
+  // v_L = -R* (Omega_i - Omega_j) x n, it opposes relative rotation.
+  template <int D>
+  void add_d(const ContactGeom& g, const ContactConstants& c, const Kinematics<D>& k,
+             const double* xi_h, ContactForce<D>& out) const {
+    TVec<D> xi;
+    load(xi_h, xi);
     const double k_R = 4 * c.F_C * g.x * std::sqrt(g.x);
-    const double M = k_R * std::clamp(xi[0], -xi_crit_, xi_crit_);
+    const TVec<D> M = n_cross(k, k_R * clamped_to(xi, xi_crit_));
     out.M_i += M;
     out.M_j -= M;
   }
-  void history_rate(const ContactGeom&, const ContactConstants&, const PairKinematics& k,
-                    const double* xi, double* rate) const override {
-    const bool saturated = std::fabs(xi[0]) >= xi_crit_ && xi[0] * k.vL > 0;
-    rate[0] = saturated ? 0.0 : k.vL;
+  // At the limit the spring stops growing outward: in 2D its rate is then
+  // zero, in 3D the rate's component along the spring is removed.
+  template <int D>
+  void history_rate_d(const ContactGeom&, const ContactConstants&, const Kinematics<D>& k,
+                      const double* xi_h, double* rate) const {
+    TVec<D> xi;
+    load(xi_h, xi);
+    const bool saturated = norm(xi) >= xi_crit_ && dot(xi, k.vL) > 0;
+    if constexpr (D == 2)
+      store(rate, saturated ? 0.0 : k.vL);
+    else
+      store(rate, saturated ? k.vL - (dot(xi, k.vL) / dot(xi, xi)) * xi : k.vL);
   }
-  void project_history(const ContactGeom&, const ContactConstants&, const PairKinematics&,
-                       double* xi) const override {
-    xi[0] = std::clamp(xi[0], -xi_crit_, xi_crit_);
+  template <int D>
+  void project_history_d(const ContactGeom&, const ContactConstants&, const Kinematics<D>& k,
+                         double* xi_h) const {
+    TVec<D> xi;
+    load(xi_h, xi);
+    store(xi_h, clamped_to(in_tangent_plane(k, xi), xi_crit_));
   }
 
  private:

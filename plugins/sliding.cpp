@@ -1,5 +1,7 @@
-// sliding: tangential spring-dashpot with a Coulomb limit, after Marshall (§5).
-// History: the spring stretch xi_T along t.
+// sliding: tangential spring-dashpot with a Coulomb limit, after Marshall (§5,
+// §8). History: the spring stretch xi_T in the tangent plane (its component
+// along t in 2D, a 3-vector in 3D, carried into the new tangent plane with its
+// length kept as the normal turns).
 #include <cmath>
 
 #include "framework/api/registry.hpp"
@@ -7,40 +9,52 @@
 namespace coagulum {
 namespace {
 
-class Sliding final : public ContactTerm {
+class Sliding final : public ContactTermFor<Sliding> {
  public:
   Sliding(const Params& p, const Medium&) : mu_f_(p["mu_f"]), alpha_t_(p["alpha_t"]) {}
-  int history_size() const override { return 1; }
+  int history_size(int dim) const override { return dim == 3 ? 3 : 1; }
 
-  void add(const ContactGeom& g, const ContactConstants& c, const PairKinematics& k,
-           const double* xi, PairForce& out) const override {
-    out.Ft += evaluate(g, c, k, xi[0]).F;
+  template <int D>
+  void add_d(const ContactGeom& g, const ContactConstants& c, const Kinematics<D>& k,
+             const double* xi, ContactForce<D>& out) const {
+    out.Ft += evaluate(g, c, k, xi).F;
   }
-  void history_rate(const ContactGeom& g, const ContactConstants& c, const PairKinematics& k,
-                    const double* xi, double* rate) const override {
-    rate[0] = evaluate(g, c, k, xi[0]).slipping ? 0.0 : k.vs;
+  template <int D>
+  void history_rate_d(const ContactGeom& g, const ContactConstants& c, const Kinematics<D>& k,
+                      const double* xi, double* rate) const {
+    store(rate, evaluate(g, c, k, xi).slipping ? TVec<D>{} : k.vs);
   }
-  // Truncate the spring so that the trial force sits on the Coulomb limit.
-  void project_history(const ContactGeom& g, const ContactConstants& c, const PairKinematics& k,
-                       double* xi) const override {
-    const Eval e = evaluate(g, c, k, xi[0]);
-    if (e.slipping) xi[0] = -(std::copysign(e.F_crit, e.trial) + e.eta * k.vs) / e.k_T;
+  // Carry the spring into the tangent plane; then truncate it so that the
+  // trial force sits on the Coulomb limit.
+  template <int D>
+  void project_history_d(const ContactGeom& g, const ContactConstants& c, const Kinematics<D>& k,
+                         double* xi) const {
+    TVec<D> v;
+    load(xi, v);
+    store(xi, in_tangent_plane(k, v));
+    const Eval<D> e = evaluate(g, c, k, xi);
+    if (e.slipping) store(xi, (scaled_to(e.trial, e.F_crit) + e.eta * k.vs) / -e.k_T);
   }
 
  private:
+  template <int D>
   struct Eval {
-    double F, trial, F_crit, k_T, eta;
+    TVec<D> F, trial;
+    double F_crit, k_T, eta;
     bool slipping;
   };
-  Eval evaluate(const ContactGeom& g, const ContactConstants& c, const PairKinematics& k,
-                double xi) const {
-    Eval e;
+  template <int D>
+  Eval<D> evaluate(const ContactGeom& g, const ContactConstants& c, const Kinematics<D>& k,
+                   const double* xi_h) const {
+    TVec<D> xi;
+    load(xi_h, xi);
+    Eval<D> e;
     e.k_T = 8 * c.G_star * g.a;
     e.eta = alpha_t_ * std::sqrt(c.m_star * g.k_N);
     e.trial = -e.k_T * xi - e.eta * k.vs;
     e.F_crit = mu_f_ * std::fabs(g.F_ne + 2 * c.F_C);
-    e.slipping = std::fabs(e.trial) > e.F_crit;
-    e.F = e.slipping ? std::copysign(e.F_crit, e.trial) : e.trial;
+    e.slipping = norm(e.trial) > e.F_crit;
+    e.F = e.slipping ? scaled_to(e.trial, e.F_crit) : e.trial;
     return e;
   }
   double mu_f_, alpha_t_;

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <array>
 #include <boost/graph/compressed_sparse_row_graph.hpp>
 #include <boost/graph/connected_components.hpp>
 #include <cmath>
@@ -30,31 +31,34 @@ struct BondGraph {
   std::vector<Edge> edges;  // both directions of every bonded pair
 };
 
-BondGraph bond_graph(const Eigen::ArrayXd& x, const Eigen::ArrayXd& y, const BondGeometry& g) {
-  const std::size_t n = static_cast<std::size_t>(x.size());
+template <int D>
+BondGraph bond_graph(const std::array<const double*, D>& p, std::size_t n, const BondGeometry& g) {
   BondGraph bg;
   const double r_c = 2 * g.R_p + g.h_bond, r2 = r_c * r_c;
-  const Box2 box = g.periodic_x ? Box2{}.with_period(0, g.Lx) : Box2{};
+  Box<D> box;
+  if (g.periodic_x) box = box.with_period(0, g.Lx);
+  if constexpr (D == 3)
+    if (g.periodic_z) box = box.with_period(2, g.Lz);
 
   // Keep the grid O(N) however sparse the particles are: at most ~2 cells
   // per particle.
-  CellGrid<2> grid;
-  CellGrid<2>::Guard guard;
+  CellGrid<D> grid;
+  typename CellGrid<D>::Guard guard;
   guard.where = "find_aggregates";
-  grid.bin(box, {x.data(), y.data()}, n, r_c, 2.0 * static_cast<double>(n) + 16, guard);
+  grid.bin(box, p, n, r_c, 2.0 * static_cast<double>(n) + 16, guard);
   bg.order = grid.order();
-  // The coordinates in cell order, x taken into the period.
-  std::vector<double> sx(n), sy(n);
-  for (std::size_t v = 0; v < n; ++v) {
-    sx[v] = box.wrap(0, x[bg.order[v]]);
-    sy[v] = y[bg.order[v]];
-  }
+  // The coordinates in cell order, taken into the periods.
+  std::vector<typename Box<D>::Vec> sp(n);
+  for (std::size_t v = 0; v < n; ++v)
+    for (int a = 0; a < D; ++a) sp[v][a] = box.wrap(a, p[a][bg.order[v]]);
 
   bg.edges.reserve(4 * n);
   grid.for_each_candidate([&](std::size_t v, std::size_t u) {
-    const Box2::Vec d = box.separation({sx[v], sy[v]}, {sx[u], sy[u]});
+    const typename Box<D>::Vec d = box.separation(sp[v], sp[u]);
+    double d2 = 0;
+    for (int a = 0; a < D; ++a) d2 += d[a] * d[a];
     // h = u - 2 R_p < h_bond  <=>  u^2 < (2 R_p + h_bond)^2
-    if (d[0] * d[0] + d[1] * d[1] < r2) {
+    if (d2 < r2) {
       bg.edges.emplace_back(static_cast<std::uint32_t>(v), static_cast<std::uint32_t>(u));
       bg.edges.emplace_back(static_cast<std::uint32_t>(u), static_cast<std::uint32_t>(v));
     }
@@ -312,8 +316,20 @@ void characteristic_time(const std::vector<double>& t, const std::vector<double>
 
 ClusterStats find_aggregates(const Eigen::ArrayXd& x, const Eigen::ArrayXd& y,
                              const BondGeometry& g, std::vector<int>* labels) {
-  if (x.size() != y.size())
-    throw Error(fmt::format("find_aggregates: {} x but {} y coordinates", x.size(), y.size()));
+  if (g.dim == 3) throw Error("find_aggregates: a 3D geometry needs the z coordinates");
+  return find_aggregates(x, y, Eigen::ArrayXd(), g, labels);
+}
+
+ClusterStats find_aggregates(const Eigen::ArrayXd& x, const Eigen::ArrayXd& y,
+                             const Eigen::ArrayXd& z, const BondGeometry& g,
+                             std::vector<int>* labels) {
+  if (x.size() != y.size() || (g.dim == 3 && z.size() != x.size()))
+    throw Error(fmt::format("find_aggregates: {} x, {} y and {} z coordinates", x.size(), y.size(),
+                            z.size()));
+  if (g.dim == 3 && g.periodic_z && !(g.Lz > 0 && std::isfinite(g.Lz)))
+    throw Error(fmt::format("find_aggregates: periodic Lz = {} must be > 0", g.Lz));
+  if (g.dim == 3 && !z.isFinite().all())
+    throw Error("find_aggregates: non-finite particle position");
   if (!(g.R_p > 0)) throw Error(fmt::format("find_aggregates: R_p = {} must be > 0", g.R_p));
   if (!(2 * g.R_p + g.h_bond > 0))
     throw Error(fmt::format("find_aggregates: h_bond = {} must be > -2 R_p", g.h_bond));
@@ -330,7 +346,8 @@ ClusterStats find_aggregates(const Eigen::ArrayXd& x, const Eigen::ArrayXd& y,
     if (labels) labels->clear();
     return st;
   }
-  const BondGraph bg = bond_graph(x, y, g);
+  const BondGraph bg = g.dim == 3 ? bond_graph<3>({x.data(), y.data(), z.data()}, n, g)
+                                  : bond_graph<2>({x.data(), y.data()}, n, g);
 
   // A compressed-sparse-row graph rather than an adjacency_list: built from
   // the edge list in O(E) without an allocation per vertex or edge, it labels
@@ -372,7 +389,8 @@ ClusterStats find_aggregates(const Eigen::ArrayXd& x, const Eigen::ArrayXd& y,
 Kinetics analyze_kinetics(const std::vector<SeriesPoint>& series, const KineticsInputs& in,
                           const KineticsParams& p) {
   if (in.N == 0) throw Error("analyze_kinetics: N must be > 0");
-  if (!(in.A_T > 0)) throw Error(fmt::format("analyze_kinetics: A_T = {} must be > 0", in.A_T));
+  if (!(in.A_T > 0) && !(in.V_T > 0))
+    throw Error(fmt::format("analyze_kinetics: A_T = {} or V_T = {} must be > 0", in.A_T, in.V_T));
   if (!(in.R_p > 0)) throw Error(fmt::format("analyze_kinetics: R_p = {} must be > 0", in.R_p));
   if (!(in.kT > 0)) throw Error(fmt::format("analyze_kinetics: kT = {} must be > 0", in.kT));
   if (!(in.eta_F >= 0) || !(in.G >= 0)) throw Error("analyze_kinetics: eta_F and G must be >= 0");
@@ -408,10 +426,11 @@ Kinetics analyze_kinetics(const std::vector<SeriesPoint>& series, const Kinetics
   doublet_rate(t, np2, p, k);
 
   const double N = static_cast<double>(in.N);
-  const double V_T = 4.0 / 3.0 * in.R_p * in.A_T;  // eq 22, V_p A_T / A_p with A_p = pi R_p^2
-  k.k11 = 2 * V_T * k.r11_max / (N * N);           // eq 21
-  k.beta = 2 * in.A_T * k.r11_max / (N * N);       // eq 21 with A_T for V_T
-  const double c = N / V_T;                        // initial number concentration
+  // eq 22 in 2D: V_p A_T / A_p with A_p = pi R_p^2; in 3D the true volume.
+  const double V_T = in.V_T > 0 ? in.V_T : 4.0 / 3.0 * in.R_p * in.A_T;
+  k.k11 = 2 * V_T * k.r11_max / (N * N);                         // eq 21
+  k.beta = in.V_T > 0 ? 0.0 : 2 * in.A_T * k.r11_max / (N * N);  // eq 21 with A_T for V_T
+  const double c = N / V_T;                                      // initial number concentration
   k.t_c11 = k.k11 > 0 ? 1 / (c * k.k11) : std::numeric_limits<double>::infinity();  // eq 25
 
   characteristic_time(t, np, p, k);

@@ -11,12 +11,15 @@
 namespace coagulum {
 
 // When two particles are bonded: surface gap h < h_bond (default: the scene's
-// h_x), with minimum image along a periodic x.
+// h_x), with minimum image along a periodic x (and, in 3D, z).
 struct BondGeometry {
   double R_p = 0;
   double h_bond = 0;
   bool periodic_x = false;
   double Lx = 0;
+  int dim = 2;
+  bool periodic_z = false;  // 3D
+  double Lz = 0;            // 3D
 };
 
 // One sample's aggregate statistics.
@@ -36,6 +39,10 @@ struct ClusterStats {
 // positions or geometry (R_p <= 0, 2 R_p + h_bond <= 0, periodic with Lx <= 0).
 ClusterStats find_aggregates(const Eigen::ArrayXd& x, const Eigen::ArrayXd& y,
                              const BondGeometry& g, std::vector<int>* labels = nullptr);
+// The same in 3D (g.dim = 3), with the z coordinates; in 2D z is not read.
+ClusterStats find_aggregates(const Eigen::ArrayXd& x, const Eigen::ArrayXd& y,
+                             const Eigen::ArrayXd& z, const BondGeometry& g,
+                             std::vector<int>* labels = nullptr);
 
 struct SeriesPoint {
   double t = 0;
@@ -64,7 +71,8 @@ struct KineticsParams {
 // The run's physical constants the kinetics need.
 struct KineticsInputs {
   std::size_t N = 0;  // particles
-  double A_T = 0;     // domain area, m^2
+  double A_T = 0;     // domain area, m^2 (2D)
+  double V_T = 0;     // domain volume, m^3 (3D; then A_T is not used)
   double R_p = 0, eta_F = 0, G = 0, kT = 0;
 };
 
@@ -74,7 +82,7 @@ struct Kinetics {
   double smooth_window_used = 0;  // s; the smoother's width actually used (0: too few samples)
   double r11_rel_noise = 0;       // sqrt(1.2 / (r11_max smooth_window_used)); 0 when r11_max = 0
   double k11 = 0;                 // eq 21-22, m^3 s^-1
-  double beta = 0;                // 2D constant 2 A_T r11_max / N^2, m^2 s^-1
+  double beta = 0;                // 2D constant 2 A_T r11_max / N^2, m^2 s^-1 (0 in 3D)
   bool t_c_reached = false;
   // Guery's two-line construction, s. When the lines could be fitted but the
   // run did not reach the plateau it holds their (provisional) intersection;
@@ -128,8 +136,11 @@ struct Kinetics {
 // plateau_slope_fraction times the growth slope. A run that ends while n_p is
 // still rising (so that M is not the plateau) fails the last test.
 //
-// Throws Error on unsorted times or non-physical inputs (N = 0, A_T, R_p or
-// kT <= 0) and on parameters out of range.
+// In 3D (V_T > 0) k11 takes the true volume V_T in eq 21 and k11_smoluchowski
+// is its direct reference.
+//
+// Throws Error on unsorted times or non-physical inputs (N = 0, A_T and V_T,
+// R_p or kT <= 0) and on parameters out of range.
 Kinetics analyze_kinetics(const std::vector<SeriesPoint>& series, const KineticsInputs& in,
                           const KineticsParams& p);
 

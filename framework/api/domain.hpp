@@ -35,23 +35,35 @@ class Domain {
   // and the least surface gap it keeps between particles and from the walls (m).
   virtual std::size_t particle_count() const { return 0; }
   virtual double min_gap() const { return 0; }
+  // The dimension of the particles' space: 2 (discs, the paper's model) or 3
+  // (spheres, MODEL.md §8). A 3D domain's initial state has dim 3.
+  virtual int dimension() const { return 2; }
   // The box (box.hpp): which axes are periodic and with what period, which
-  // bounded by walls. Unbounded unless overridden.
+  // bounded by walls. Unbounded unless overridden. box() is a 2D domain's,
+  // box3() a 3D domain's.
   virtual Box2 box() const { return {}; }
+  virtual Box3 box3() const { return {}; }
   bool periodic_x() const { return box().periodic(0); }
   double Lx() const { return box().period(0); }  // period when periodic_x(), else 0
   // The walls of the box's walled y axis (those at a finite y) with their
   // velocities along x: at rest unless overridden (at the box's walls).
   virtual std::vector<Wall> walls() const {
-    const Box2 b = box();
+    const bool walled = dimension() == 3 ? box3().walled(1) : box().walled(1);
+    const double lo = dimension() == 3 ? box3().lo(1) : box().lo(1);
+    const double hi = dimension() == 3 ? box3().hi(1) : box().hi(1);
     std::vector<Wall> w;
-    if (b.walled(1) && std::isfinite(b.lo(1))) w.push_back({b.lo(1), +1, 0.0});
-    if (b.walled(1) && std::isfinite(b.hi(1))) w.push_back({b.hi(1), -1, 0.0});
+    if (walled && std::isfinite(lo)) w.push_back({lo, +1, 0.0});
+    if (walled && std::isfinite(hi)) w.push_back({hi, -1, 0.0});
     return w;
   }
   // Whether a particle centre at (x, y) lies in the domain: on the particles'
   // side of every wall (whatever the radius; a periodic x is never left).
-  bool contains(double x, double y) const { return box().contains({x, y}); }
+  bool contains(double x, double y) const {
+    return dimension() == 3 ? box3().contains({x, y, 0.0}) : box().contains({x, y});
+  }
+  bool contains(double x, double y, double z) const {
+    return dimension() == 3 ? box3().contains({x, y, z}) : box().contains({x, y});
+  }
   // The undisturbed fluid velocity at (x, y) and its local rotation rate omega/2.
   virtual void fluid_velocity(double /*x*/, double /*y*/, double& ux, double& uy) const {
     ux = 0;
@@ -66,7 +78,8 @@ class Domain {
     u0 = 0;
     return false;
   }
-  virtual double area() const { return 0; }  // A_T, 0 when unbounded
+  virtual double area() const { return 0; }    // A_T (2D), 0 when unbounded
+  virtual double volume() const { return 0; }  // V_T (3D), 0 when unbounded
 };
 
 }  // namespace coagulum

@@ -5,11 +5,14 @@
 //
 // Sign conventions: h is the surface-surface separation (h < 0: overlap);
 // a normal force F > 0 is repulsive. In a pair (i, j), n is the unit vector from
-// i to j and t = (-n_y, n_x).
+// i to j and, in 2D, t = (-n_y, n_x).
+#include <algorithm>
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <memory>
 #include <string>
+#include <type_traits>
 
 #include "framework/api/domain.hpp"
 #include "framework/api/medium.hpp"
@@ -79,33 +82,173 @@ class ContactModel {
   virtual double energy_below_h_x(double h) const = 0;
 };
 
-// Relative motion of a pair in contact at the contact point (eqs 16-17).
-struct PairKinematics {
+// Tangent vectors and spins of a pair in D dimensions (TVec<D>). In 2D a
+// tangent vector is its component along t = (-n_y, n_x) and a spin (a couple,
+// an angular velocity) its component along z; in 3D both are 3-vectors. The
+// operations a contact term needs are defined for both, so that one template
+// serves 2D and 3D (MODEL.md §8): n x (s t) = s z and (w z) x n = w t make
+// the 2D scalars exactly the components of the 3D vectors.
+struct Vec3 {
+  double x = 0, y = 0, z = 0;
+  friend Vec3 operator+(const Vec3& a, const Vec3& b) { return {a.x + b.x, a.y + b.y, a.z + b.z}; }
+  friend Vec3 operator-(const Vec3& a, const Vec3& b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
+  friend Vec3 operator-(const Vec3& a) { return {-a.x, -a.y, -a.z}; }
+  friend Vec3 operator*(double s, const Vec3& a) { return {s * a.x, s * a.y, s * a.z}; }
+  friend Vec3 operator/(const Vec3& a, double s) { return {a.x / s, a.y / s, a.z / s}; }
+  Vec3& operator+=(const Vec3& b) {
+    x += b.x;
+    y += b.y;
+    z += b.z;
+    return *this;
+  }
+  Vec3& operator-=(const Vec3& b) {
+    x -= b.x;
+    y -= b.y;
+    z -= b.z;
+    return *this;
+  }
+};
+inline double dot(const Vec3& a, const Vec3& b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
+inline Vec3 cross(const Vec3& a, const Vec3& b) {
+  return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
+}
+inline double norm(const Vec3& a) { return std::sqrt(dot(a, a)); }
+inline double norm(double a) { return std::fabs(a); }
+// v rescaled to length len (> 0; v must not be zero).
+inline double scaled_to(double v, double len) { return std::copysign(len, v); }
+inline Vec3 scaled_to(const Vec3& v, double len) { return (len / norm(v)) * v; }
+// v shortened to length len when longer.
+inline double clamped_to(double v, double len) { return std::clamp(v, -len, len); }
+inline Vec3 clamped_to(const Vec3& v, double len) { return norm(v) > len ? scaled_to(v, len) : v; }
+inline double dot(double a, double b) { return a * b; }
+
+template <int D>
+using TVec = std::conditional_t<D == 2, double, Vec3>;
+
+// Relative motion of a pair in contact at the contact point (eqs 16-17, §8).
+template <int D>
+struct Kinematics;
+template <>
+struct Kinematics<2> {
   double vn = 0;  // (v_i^c - v_j^c) . n, > 0 approaching
   double vs = 0;  // (v_i^c - v_j^c) . t, the tangential slip velocity
   double vL = 0;  // -R* (Omega_i - Omega_j), the rolling velocity
 };
+template <>
+struct Kinematics<3> {
+  double vn = 0;  // (v_i^c - v_j^c) . n, > 0 approaching
+  Vec3 vs;        // the slip velocity, v^r - (v^r . n) n
+  Vec3 vL;        // -R* (Omega_i - Omega_j) x n, the rolling velocity
+  double wT = 0;  // (Omega_i - Omega_j) . n, the twisting rate
+  Vec3 n;         // the unit normal from i to j
+};
+using PairKinematics = Kinematics<2>;
+
+// n x v for a tangent vector v: the couple of a tangential force of unit arm.
+inline double n_cross(const Kinematics<2>&, double v) { return v; }
+inline Vec3 n_cross(const Kinematics<3>& k, const Vec3& v) { return cross(k.n, v); }
+// A spring carried into the current tangent plane with its length kept (the
+// contact normal turns between steps, §8); in 2D it is there already.
+inline double in_tangent_plane(const Kinematics<2>&, double v) { return v; }
+inline Vec3 in_tangent_plane(const Kinematics<3>& k, const Vec3& v) {
+  const Vec3 p = v - dot(v, k.n) * k.n;
+  const double lp = norm(p), lv = norm(v);
+  return lp > 0 ? (lv / lp) * p : Vec3{};
+}
+// History values of a tangent vector: one in 2D, three in 3D.
+inline void load(const double* h, double& v) { v = h[0]; }
+inline void load(const double* h, Vec3& v) { v = {h[0], h[1], h[2]}; }
+inline void store(double* h, double v) { h[0] = v; }
+inline void store(double* h, const Vec3& v) {
+  h[0] = v.x;
+  h[1] = v.y;
+  h[2] = v.z;
+}
 
 // What contact terms add for a pair. Fn > 0 repulsive (force on i is -Fn n,
-// on j +Fn n). Ft acts on i along t at the contact point (on j: -Ft t); the
-// framework adds its torques. M_i, M_j: extra couples (rolling).
-struct PairForce {
-  double Fn = 0, Ft = 0, M_i = 0, M_j = 0;
+// on j +Fn n). Ft acts on i in the tangent plane at the contact point (on j:
+// -Ft); the framework adds its torques. M_i, M_j: extra couples (rolling,
+// twisting).
+template <int D>
+struct ContactForce {
+  double Fn = 0;
+  TVec<D> Ft{}, M_i{}, M_j{};
 };
+using PairForce = ContactForce<2>;
 
-// A contact sub-model (normal_dissipation, sliding, rolling). Active for h < h_x.
-// A term may own history (springs): its rate is integrated state; the framework
-// calls project_history only between accepted steps.
+// A contact sub-model (normal_dissipation, sliding, rolling, twisting).
+// Active for h < h_x. A term may own history (springs): its rate is
+// integrated state; the framework calls project_history only between
+// accepted steps. A term implements the dimensions it has a form in
+// (dimensions()); ContactTermFor below derives all of them from one template.
 class ContactTerm {
  public:
   virtual ~ContactTerm() = default;
-  virtual int history_size() const { return 0; }
-  virtual void add(const ContactGeom& g, const ContactConstants& c, const PairKinematics& k,
-                   const double* history, PairForce& out) const = 0;
-  virtual void history_rate(const ContactGeom&, const ContactConstants&, const PairKinematics&,
+  // Bit d set: the term has a form in d dimensions (2D: 4, 3D: 8).
+  virtual unsigned dimensions() const { return 1u << 2; }
+  virtual int history_size(int /*dim*/ = 2) const { return 0; }
+  virtual void add(const ContactGeom& g, const ContactConstants& c, const Kinematics<2>& k,
+                   const double* history, ContactForce<2>& out) const = 0;
+  virtual void history_rate(const ContactGeom&, const ContactConstants&, const Kinematics<2>&,
                             const double* /*history*/, double* /*rate*/) const {}
-  virtual void project_history(const ContactGeom&, const ContactConstants&, const PairKinematics&,
+  virtual void project_history(const ContactGeom&, const ContactConstants&, const Kinematics<2>&,
                                double* /*history*/) const {}
+  virtual void add(const ContactGeom&, const ContactConstants&, const Kinematics<3>&,
+                   const double* /*history*/, ContactForce<3>&) const {
+    no_3d();
+  }
+  virtual void history_rate(const ContactGeom&, const ContactConstants&, const Kinematics<3>&,
+                            const double* /*history*/, double* /*rate*/) const {}
+  virtual void project_history(const ContactGeom&, const ContactConstants&, const Kinematics<3>&,
+                               double* /*history*/) const {}
+
+ private:
+  [[noreturn]] static void no_3d();
+};
+
+// A contact term written once for both dimensions: Impl defines
+//   template <int D> void add_d(g, c, const Kinematics<D>&, history, ContactForce<D>&) const
+// and, when it keeps history, history_rate_d<D>, project_history_d<D> and
+// history_size(dim). A term with a form in one dimension only overrides
+// dimensions().
+template <class Impl>
+class ContactTermFor : public ContactTerm {
+ public:
+  unsigned dimensions() const override { return (1u << 2) | (1u << 3); }
+  void add(const ContactGeom& g, const ContactConstants& c, const Kinematics<2>& k, const double* h,
+           ContactForce<2>& out) const override {
+    self().template add_d<2>(g, c, k, h, out);
+  }
+  void add(const ContactGeom& g, const ContactConstants& c, const Kinematics<3>& k, const double* h,
+           ContactForce<3>& out) const override {
+    self().template add_d<3>(g, c, k, h, out);
+  }
+  void history_rate(const ContactGeom& g, const ContactConstants& c, const Kinematics<2>& k,
+                    const double* h, double* rate) const override {
+    self().template history_rate_d<2>(g, c, k, h, rate);
+  }
+  void history_rate(const ContactGeom& g, const ContactConstants& c, const Kinematics<3>& k,
+                    const double* h, double* rate) const override {
+    self().template history_rate_d<3>(g, c, k, h, rate);
+  }
+  void project_history(const ContactGeom& g, const ContactConstants& c, const Kinematics<2>& k,
+                       double* h) const override {
+    self().template project_history_d<2>(g, c, k, h);
+  }
+  void project_history(const ContactGeom& g, const ContactConstants& c, const Kinematics<3>& k,
+                       double* h) const override {
+    self().template project_history_d<3>(g, c, k, h);
+  }
+  // Defaults for a term without history.
+  template <int D>
+  void history_rate_d(const ContactGeom&, const ContactConstants&, const Kinematics<D>&,
+                      const double*, double*) const {}
+  template <int D>
+  void project_history_d(const ContactGeom&, const ContactConstants&, const Kinematics<D>&,
+                         double*) const {}
+
+ private:
+  const Impl& self() const { return static_cast<const Impl&>(*this); }
 };
 
 // A particle-wall term (hydration_wall): energy and force against the
@@ -129,6 +272,9 @@ struct ParticleSample {
 class ParticleTerm {
  public:
   virtual ~ParticleTerm() = default;
+  // Bit d set: the term has a form in d dimensions (2D: 4, 3D: 8). In 3D the
+  // framework calls add_block alone, which a 3D term overrides.
+  virtual unsigned dimensions() const { return 1u << 2; }
   virtual void add(const ParticleSample& p, double& fx, double& fy, double& torque) const = 0;
   // The term on the particles [begin, end) of s in the flow of `flow`, added
   // to f: what the framework calls. The default samples the flow at each

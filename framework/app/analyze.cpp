@@ -24,11 +24,17 @@ AnalysisSetup analysis_setup(const Scenario& sc, const Scene& scene, std::size_t
   if (sc.analysis.has("h_bond")) h_bond = sc.analysis["h_bond"];
   if (h_bond_override) h_bond = *h_bond_override;
   a.bonds = {sc.medium.R_p, h_bond, d.periodic_x(), d.Lx()};
+  if (scene.dimension() == 3) {
+    const Box3& b = scene.box3();
+    a.bonds = {sc.medium.R_p, h_bond, b.periodic(0), b.period(0), 3, b.periodic(2), b.period(2)};
+  }
   a.params = KineticsParams(sc.analysis);
-  a.inputs = {n, d.area(), sc.medium.R_p, sc.medium.eta_F, d.shear_rate(), sc.medium.kT()};
-  if (!(d.area() > 0))
+  a.inputs = {
+      n, d.area(), d.volume(), sc.medium.R_p, sc.medium.eta_F, d.shear_rate(), sc.medium.kT()};
+  if (!(d.area() > 0) && !(d.volume() > 0))
     a.why_not = fmt::format(
-        "domain '{}' is unbounded: without an area and a shear flow the coagulation kinetics of "
+        "domain '{}' is unbounded: without an area (a volume in 3D) and a shear flow the "
+        "coagulation kinetics of "
         "MODEL.md §4 (k11, beta, t_c, t_c11, Pe) do not apply",
         sc.domain_kind);
   else if (n < 2)
@@ -64,7 +70,7 @@ void add_kinetics(SummaryBuilder& b, const AnalysisSetup& a,
   b.add("t_r11_max", k.t_r11_max, "s");
   b.add("smooth_window", k.smooth_window_used, "s", "width of the d n_p2/dt smoother used");
   b.add("k11", k.k11, "m^3 s^-1", "eq 21-22");
-  b.add("beta", k.beta, "m^2 s^-1", "2 A_T r11_max / N^2");
+  if (a.bonds.dim == 2) b.add("beta", k.beta, "m^2 s^-1", "2 A_T r11_max / N^2");
   b.add("t_c_reached", k.t_c_reached, "-", k.t_c_reached ? "" : k.t_c_note);
   if (k.t_c_reached) {
     b.add("t_c", k.t_c, "s", "two-line construction");
@@ -76,7 +82,7 @@ void add_kinetics(SummaryBuilder& b, const AnalysisSetup& a,
   b.add("t_c11", k.t_c11, "s", "eq 25");
   b.add("Pe", k.Pe, "-", "3 pi R_p^3 eta_F G / k_B T");
   b.add("k11_smoluchowski", k.k11_smoluchowski, "m^3 s^-1", "eq 24");
-  b.add("beta_2d", k.beta_2d, "m^2 s^-1", "4 G R_p^2");
+  if (a.bonds.dim == 2) b.add("beta_2d", k.beta_2d, "m^2 s^-1", "4 G R_p^2");
   b.add("lag_a", k.lag_a, "-", "lag line n_p = a + b t");
   b.add("lag_b", k.lag_b, "s^-1");
   b.add("growth_a", k.growth_a, "-", "growth line n_p = a + b t");

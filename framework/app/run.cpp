@@ -277,7 +277,7 @@ RunResult run_in(const Scenario& sc, const RunOptions& opt) {
     }
     const auto output_start = std::chrono::steady_clock::now();
     const ClusterStats stats =
-        find_aggregates(scene->state.x, scene->state.y, analysis.bonds, &labels);
+        find_aggregates(scene->state.x, scene->state.y, scene->state.z, analysis.bonds, &labels);
     series.push_back({t, stats});
     // The run ends at t_end, or at the first sample before it where n_p has
     // levelled off (with a last frame and checkpoint there, as at t_end).

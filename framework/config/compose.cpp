@@ -39,6 +39,29 @@ void check_noise(const Scenario& sc, const Composition& c, const ComposeFailure&
   }
 }
 
+// Every contact sub-model and particle term needs a form in the domain's
+// dimension (twisting is 3D only; an out-of-tree term may be 2D only).
+void check_dimensions(const Scenario& sc, const Composition& c, const ComposeFailure& failed) {
+  const int dim = c.domain->dimension();
+  std::size_t ci = 0, pi = 0;
+  for (std::size_t k = 0; k < sc.interactions.size(); ++k) {
+    const PluginInfo* info = Registry::global().find(sc.interactions[k].first);
+    unsigned dims = ~0u;
+    if (info && info->kind == PluginKind::contact_term && ci < c.contact_terms.size())
+      dims = c.contact_terms[ci++]->dimensions();
+    else if (info && info->kind == PluginKind::particle && pi < c.particle_terms.size())
+      dims = c.particle_terms[pi++]->dimensions();
+    if (dims & (1u << dim)) continue;
+    try {
+      throw Error(fmt::format("{} has no {}D form, and domain '{}' is {}D{}",
+                              sc.interactions[k].first, dim, sc.domain_kind, dim,
+                              dims == (1u << 3) ? " (it acts in 3D only)" : ""));
+    } catch (const std::exception& e) {
+      failed("interactions." + sc.interactions[k].first, k, e);
+    }
+  }
+}
+
 }  // namespace
 
 Composition compose(const Scenario& sc, const ComposeFailure& failed) {
@@ -60,6 +83,7 @@ Composition compose(const Scenario& sc, const ComposeFailure& failed) {
   add(sc.domain_kind, sc.domain, "domain", kNotAnInteraction);
   add(sc.integrator_kind, sc.integrator, "integrator", kNotAnInteraction);
   if (c.thermal_noise) check_noise(sc, c, failed);
+  if (c.domain) check_dimensions(sc, c, failed);
   return c;
 }
 

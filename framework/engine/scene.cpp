@@ -36,11 +36,20 @@ Scene::Scene(Medium medium, std::unique_ptr<Domain> domain, std::unique_ptr<Norm
   r2_max_ = (R2_ + profile_->range()) * (R2_ + profile_->range());
   // In contact below (2 R_p + h_x)^2: the pair loop and end_step agree on it.
   r2_hx_ = cm_ ? (R2_ + profile_->h_x()) * (R2_ + profile_->h_x()) : 0.0;
+  dim_ = domain_->dimension();
+  if (dim_ != 2 && dim_ != 3)
+    throw Error(fmt::format("a domain of dimension {} (only 2 and 3 exist)", dim_));
   box_ = domain_->box();
+  box3_ = domain_->box3();
   for (const auto& t : contact_terms_) {
+    if (!(t->dimensions() & (1u << dim_)))
+      throw Error(fmt::format("a contact sub-model of the scene has no {}D form", dim_));
     history_offsets_.push_back(history_size_);
-    history_size_ += t->history_size();
+    history_size_ += t->history_size(dim_);
   }
+  for (const auto& t : particle_terms_)
+    if (!(t->dimensions() & (1u << dim_)))
+      throw Error(fmt::format("a particle term of the scene has no {}D form", dim_));
   if (history_size_ > kMaxHistory)
     throw Error(fmt::format(
         "the contact terms need {} history values per contact; at most {} are supported",
@@ -52,7 +61,10 @@ Scene::Scene(Medium medium, std::unique_ptr<Domain> domain, std::unique_ptr<Norm
   // (2 R_p + h_x) before the next build.
   const double skin = 0.2 * medium_.R_p;
   const double r_near = profile_->contact() ? 2 * medium_.R_p + profile_->h_x() + skin : 0.0;
-  neighbors_.configure(r_cut, skin, box_, domain_->shear_rate(), r_near);
+  if (dim_ == 3)
+    neighbors3_.configure(r_cut, skin, box3_, domain_->shear_rate(), r_near);
+  else
+    neighbors_.configure(r_cut, skin, box_, domain_->shear_rate(), r_near);
 }
 
 std::unique_ptr<Scene> Scene::build(Composition c, bool place) {
@@ -98,7 +110,7 @@ void Scene::sort_spatially() {
     return ka != kb ? ka < kb : s.x[a] < s.x[b];
   });
   State sorted;
-  sorted.resize(n);
+  sorted.resize(n, s.dim);
   sorted.t = s.t;
   for (std::size_t k = 0; k < n; ++k) {
     const std::uint32_t i = order[k];
@@ -107,6 +119,12 @@ void Scene::sort_spatially() {
     sorted.vx[k] = s.vx[i];
     sorted.vy[k] = s.vy[i];
     sorted.omega[k] = s.omega[i];
+    if (s.three_d()) {
+      sorted.z[k] = s.z[i];
+      sorted.vz[k] = s.vz[i];
+      sorted.omega_x[k] = s.omega_x[i];
+      sorted.omega_y[k] = s.omega_y[i];
+    }
   }
   s = std::move(sorted);
 }
@@ -131,19 +149,28 @@ void Scene::set_exact_drag(bool on) {
 }
 
 void Scene::ensure_neighbors(const State& s) const {
-  neighbors_.ensure(s);
-  if (slots_build_ == neighbors_.builds()) return;
-  slots_build_ = neighbors_.builds();
-  pair_slot_.assign(neighbors_.pairs(), -1);
-  const std::uint32_t* base = neighbors_.begin(0);
-  for (std::size_t k = 0; k < contacts_.size(); ++k) {
-    const Contact& c = contacts_[k];
-    if (c.i >= neighbors_.rows()) continue;
-    const std::uint32_t* p = std::lower_bound(neighbors_.begin(c.i), neighbors_.end(c.i), c.j);
-    // A contact no longer in the list has moved apart by more than the skin:
-    // it is not evaluated, and end_step drops it.
-    if (p != neighbors_.end(c.i) && *p == c.j) pair_slot_[p - base] = static_cast<std::int32_t>(k);
-  }
+  if (dim_ == 3)
+    neighbors3_.ensure(s.t, {s.x.data(), s.y.data(), s.z.data()}, s.size());
+  else
+    neighbors_.ensure(s);
+  if (slots_build_ == neighbor_builds()) return;
+  slots_build_ = neighbor_builds();
+  auto remap = [&](const auto& nl) {
+    pair_slot_.assign(nl.pairs(), -1);
+    const std::uint32_t* base = nl.begin(0);
+    for (std::size_t k = 0; k < contacts_.size(); ++k) {
+      const Contact& c = contacts_[k];
+      if (c.i >= nl.rows()) continue;
+      const std::uint32_t* p = std::lower_bound(nl.begin(c.i), nl.end(c.i), c.j);
+      // A contact no longer in the list has moved apart by more than the skin:
+      // it is not evaluated, and end_step drops it.
+      if (p != nl.end(c.i) && *p == c.j) pair_slot_[p - base] = static_cast<std::int32_t>(k);
+    }
+  };
+  if (dim_ == 3)
+    remap(neighbors3_);
+  else
+    remap(neighbors_);
 }
 
 // Every pair whose centre distance is below 2 R_p + range (range at most the
@@ -153,14 +180,18 @@ void Scene::for_each_pair(const State& s, double range, Visit&& visit) const {
   ensure_neighbors(s);
   const double r_max = 2 * medium_.R_p + range;
   const double r2_max = r_max * r_max;
-  for (std::size_t i = 0; i < neighbors_.rows(); ++i)
-    for (const std::uint32_t* p = neighbors_.begin(i); p != neighbors_.end(i); ++p) {
-      const std::size_t j = *p;
-      double dx, dy;
-      separation(s, i, j, dx, dy);
-      const double r2 = dx * dx + dy * dy;
-      if (r2 < r2_max) visit(i, j, dx, dy, std::sqrt(r2));
-    }
+  auto pairs = [&](const auto& nl) {
+    for (std::size_t i = 0; i < nl.rows(); ++i)
+      for (const std::uint32_t* p = nl.begin(i); p != nl.end(i); ++p) {
+        const std::size_t j = *p;
+        const double r2 = distance2(s, i, j);
+        if (r2 < r2_max) visit(i, j, std::sqrt(r2));
+      }
+  };
+  if (dim_ == 3)
+    pairs(neighbors3_);
+  else
+    pairs(neighbors_);
 }
 
 namespace {
@@ -175,6 +206,21 @@ PairKinematics kinematics(const State& s, std::size_t i, std::size_t j, double n
   k.vn = rvx * nx + rvy * ny;
   k.vs = rvx * tx + rvy * ty + lever * (s.omega[i] + s.omega[j]);
   k.vL = -R_star * (s.omega[i] - s.omega[j]);
+  return k;
+}
+// In 3D (MODEL.md §8): v^r = (v_i + Omega_i x l n) - (v_j - Omega_j x l n),
+// the slip its part in the tangent plane.
+Vec3 spin(const State& s, std::size_t i) { return {s.omega_x[i], s.omega_y[i], s.omega[i]}; }
+Kinematics<3> kinematics3(const State& s, std::size_t i, std::size_t j, const Vec3& n, double lever,
+                          double R_star) {
+  const Vec3 rv{s.vx[i] - s.vx[j], s.vy[i] - s.vy[j], s.vz[i] - s.vz[j]};
+  const Vec3 wi = spin(s, i), wj = spin(s, j);
+  Kinematics<3> k;
+  k.n = n;
+  k.vn = dot(rv, n);
+  k.vs = rv - k.vn * n + lever * cross(wi + wj, n);
+  k.vL = -R_star * cross(wi - wj, n);
+  k.wT = dot(wi - wj, n);
   return k;
 }
 }  // namespace
@@ -197,16 +243,22 @@ void Scene::compute(const State& s, const double* hist, Forces& f, double* hist_
   if (hist_rate) std::fill(hist_rate, hist_rate + history.size(), 0.0);
   const bool pairs = has_pair_terms();
   if (pairs) ensure_neighbors(s);
-  const std::size_t rows = pairs ? neighbors_.rows() : 0;
+  const std::size_t rows = !pairs ? 0 : dim_ == 3 ? neighbors3_.rows() : neighbors_.rows();
+  auto rows_into = [&](std::size_t begin, std::size_t end, Forces& out) {
+    if (dim_ == 3)
+      pair_rows<3>(s, begin, end, hist, hist_rate, out);
+    else
+      pair_rows<2>(s, begin, end, hist, hist_rate, out);
+  };
 #ifdef _OPENMP
   const int threads = n >= 512 ? omp_get_max_threads() : 1;
 #else
   const int threads = 1;
 #endif
   if (threads == 1) {
-    f.reset(n);
+    f.reset(n, dim_);
     particle_forces(s, 0, n, f);
-    pair_rows(s, 0, rows, hist, hist_rate, f);
+    rows_into(0, rows, f);
     return;
   }
   // Each thread sums the pairs of a contiguous share of the rows into its own
@@ -217,9 +269,13 @@ void Scene::compute(const State& s, const double* hist, Forces& f, double* hist_
   // (OMP_THREAD_LIMIT, a nested region, dynamic adjustment): only the buffers
   // of the threads that ran are added.
   thread_forces_.resize(static_cast<std::size_t>(threads));
+  const auto n3 = static_cast<Eigen::Index>(dim_ == 3 ? n : 0);
   f.fx.resize(static_cast<Eigen::Index>(n));
   f.fy.resize(static_cast<Eigen::Index>(n));
   f.torque.resize(static_cast<Eigen::Index>(n));
+  f.fz.resize(n3);
+  f.torque_x.resize(n3);
+  f.torque_y.resize(n3);
 #pragma omp parallel num_threads(threads)
   {
     const auto me = static_cast<std::size_t>(omp_get_thread_num());
@@ -235,12 +291,13 @@ void Scene::compute(const State& s, const double* hist, Forces& f, double* hist_
                                       row_cost_.begin());
     };
     Forces& mine = thread_forces_[me];
-    mine.reset(n);
-    pair_rows(s, me == 0 ? 0 : row_cut(me), me + 1 == team ? rows : row_cut(me + 1), hist,
-              hist_rate, mine);
+    mine.reset(n, dim_);
+    rows_into(me == 0 ? 0 : row_cut(me), me + 1 == team ? rows : row_cut(me + 1), mine);
 #pragma omp barrier
     const std::size_t lo = share(n, me), hi = share(n, me + 1);
     for (std::size_t i = lo; i < hi; ++i) f.fx[i] = f.fy[i] = f.torque[i] = 0;
+    if (n3 > 0)
+      for (std::size_t i = lo; i < hi; ++i) f.fz[i] = f.torque_x[i] = f.torque_y[i] = 0;
     particle_forces(s, lo, hi, f);
     for (std::size_t t = 0; t < team; ++t) {
       const Forces& b = thread_forces_[t];
@@ -249,17 +306,25 @@ void Scene::compute(const State& s, const double* hist, Forces& f, double* hist_
         f.fy[i] += b.fy[i];
         f.torque[i] += b.torque[i];
       }
+      if (n3 > 0)
+        for (std::size_t i = lo; i < hi; ++i) {
+          f.fz[i] += b.fz[i];
+          f.torque_x[i] += b.torque_x[i];
+          f.torque_y[i] += b.torque_y[i];
+        }
     }
   }
 }
 
 // The pairs of neighbour rows [begin, end): the joined normal force, and in
 // contact the contact sub-models with their history.
+template <int D>
 void Scene::pair_rows(const State& s, std::size_t begin, std::size_t end, const double* hist,
                       double* hist_rate, Forces& f) const {
   static const double zeros[kMaxHistory] = {};
   if (begin >= end) return;
-  const std::uint32_t* base = neighbors_.begin(0);
+  const NeighborList<D>& nl = list<D>();
+  const std::uint32_t* base = nl.begin(0);
   const ContactConstants* cc = cm_ ? &cm_->constants() : nullptr;
   double* fx = f.fx.data();
   double* fy = f.fy.data();
@@ -271,14 +336,26 @@ void Scene::pair_rows(const State& s, std::size_t begin, std::size_t end, const 
   const bool periodic = box_.periodic(0);
   const double* x = s.x.data();
   const double* y = s.y.data();
+  [[maybe_unused]] const double* z = D == 3 ? s.z.data() : nullptr;
+  [[maybe_unused]] double* fz = D == 3 ? f.fz.data() : nullptr;
+  [[maybe_unused]] const Box3 box3 = box3_;
   for (std::size_t i = begin; i < end; ++i) {
-    const std::uint32_t* row_end = neighbors_.end(i);
-    for (const std::uint32_t* p = neighbors_.begin(i); p != row_end; ++p) {
+    const std::uint32_t* row_end = nl.end(i);
+    for (const std::uint32_t* p = nl.begin(i); p != row_end; ++p) {
       const std::size_t j = *p;
-      double dx = x[j] - x[i];
-      const double dy = y[j] - y[i];
-      if (periodic) dx = Box2::nearest_image(dx, L, inv_L);
-      const double r2 = dx * dx + dy * dy;
+      double dx, dy, dz = 0, r2;
+      if constexpr (D == 2) {
+        dx = x[j] - x[i];
+        dy = y[j] - y[i];
+        if (periodic) dx = Box2::nearest_image(dx, L, inv_L);
+        r2 = dx * dx + dy * dy;
+      } else {
+        const Box3::Vec d = box3.separation({x[i], y[i], z[i]}, {x[j], y[j], z[j]});
+        dx = d[0];
+        dy = d[1];
+        dz = d[2];
+        r2 = dx * dx + dy * dy + dz * dz;
+      }
       if (r2 >= r2_max) continue;
       if (r2 >= r2_hx) {  // not in contact: the normal force alone
         const double G = table(r2);
@@ -286,64 +363,92 @@ void Scene::pair_rows(const State& s, std::size_t begin, std::size_t end, const 
         fy[i] -= G * dy;
         fx[j] += G * dx;
         fy[j] += G * dy;
+        if constexpr (D == 3) {
+          fz[i] -= G * dz;
+          fz[j] += G * dz;
+        }
         continue;
       }
       const double r = std::sqrt(r2);
       const double h = r - R2_;
       const double inv_r = 1.0 / r;
       const double nx = dx * inv_r, ny = dy * inv_r;
-      double Fn, Ft = 0, Mi = 0, Mj = 0;
-      {
-        // The geometry end_step computed for this pair at this very state, or anew.
-        const std::int32_t slot = pair_slot_[static_cast<std::size_t>(p - base)];
-        const bool cached = slot >= 0 && static_cast<std::size_t>(slot) < geom_cache_.size() &&
-                            geom_cache_[static_cast<std::size_t>(slot)].h == h;
-        const ContactGeom g =
-            cached ? geom_cache_[static_cast<std::size_t>(slot)] : cm_->geometry(h);
-        const double lever = 0.5 * r;
-        const PairKinematics k = kinematics(s, i, j, nx, ny, lever, cc->R_star);
-        const double* hp = zeros;
-        double* rp = nullptr;
-        if (history_size_ > 0) {
-          if (slot >= 0) {
-            const std::size_t off = static_cast<std::size_t>(slot) * history_size_;
-            hp = hist + off;
-            if (hist_rate) rp = hist_rate + off;
-          }
+      // The geometry end_step computed for this pair at this very state, or anew.
+      const std::int32_t slot = pair_slot_[static_cast<std::size_t>(p - base)];
+      const bool cached = slot >= 0 && static_cast<std::size_t>(slot) < geom_cache_.size() &&
+                          geom_cache_[static_cast<std::size_t>(slot)].h == h;
+      const ContactGeom g = cached ? geom_cache_[static_cast<std::size_t>(slot)] : cm_->geometry(h);
+      const double lever = 0.5 * r;
+      Kinematics<D> k;
+      if constexpr (D == 2)
+        k = kinematics(s, i, j, nx, ny, lever, cc->R_star);
+      else
+        k = kinematics3(s, i, j, {nx, ny, dz * inv_r}, lever, cc->R_star);
+      const double* hp = zeros;
+      double* rp = nullptr;
+      if (history_size_ > 0) {
+        if (slot >= 0) {
+          const std::size_t off = static_cast<std::size_t>(slot) * history_size_;
+          hp = hist + off;
+          if (hist_rate) rp = hist_rate + off;
         }
-        PairForce pf;
-        for (std::size_t t = 0; t < contact_terms_.size(); ++t) {
-          const int off = history_offsets_[t];
-          contact_terms_[t]->add(g, *cc, k, hp + off, pf);
-          if (rp) contact_terms_[t]->history_rate(g, *cc, k, hp + off, rp + off);
-        }
-        Fn = g.F_ne + pf.Fn;
-        Ft = pf.Ft;
-        Mi = lever * Ft + pf.M_i;
-        Mj = lever * Ft + pf.M_j;
       }
-      const double tx = -ny, ty = nx;
-      const double ex = -Fn * nx + Ft * tx, ey = -Fn * ny + Ft * ty;  // on i
-      fx[i] += ex;
-      fy[i] += ey;
-      fx[j] -= ex;
-      fy[j] -= ey;
-      tq[i] += Mi;
-      tq[j] += Mj;
+      ContactForce<D> pf;
+      for (std::size_t t = 0; t < contact_terms_.size(); ++t) {
+        const int off = history_offsets_[t];
+        contact_terms_[t]->add(g, *cc, k, hp + off, pf);
+        if (rp) contact_terms_[t]->history_rate(g, *cc, k, hp + off, rp + off);
+      }
+      const double Fn = g.F_ne + pf.Fn;
+      if constexpr (D == 2) {
+        const double Ft = pf.Ft;
+        const double Mi = lever * Ft + pf.M_i;
+        const double Mj = lever * Ft + pf.M_j;
+        const double tx = -ny, ty = nx;
+        const double ex = -Fn * nx + Ft * tx, ey = -Fn * ny + Ft * ty;  // on i
+        fx[i] += ex;
+        fy[i] += ey;
+        fx[j] -= ex;
+        fy[j] -= ey;
+        tq[i] += Mi;
+        tq[j] += Mj;
+      } else {
+        // The tangential force acts at the contact point, l n from i and
+        // -l n from j: the same couple l n x Ft on both.
+        const Vec3 e = -Fn * k.n + pf.Ft;  // on i
+        const Vec3 arm = lever * cross(k.n, pf.Ft);
+        const Vec3 Mi = arm + pf.M_i, Mj = arm + pf.M_j;
+        fx[i] += e.x;
+        fy[i] += e.y;
+        fz[i] += e.z;
+        fx[j] -= e.x;
+        fy[j] -= e.y;
+        fz[j] -= e.z;
+        f.torque_x[i] += Mi.x;
+        f.torque_y[i] += Mi.y;
+        tq[i] += Mi.z;
+        f.torque_x[j] += Mj.x;
+        f.torque_y[j] += Mj.y;
+        tq[j] += Mj.z;
+      }
     }
   }
 }
 
-bool Scene::end_step() {
+bool Scene::end_step() { return dim_ == 3 ? end_step_d<3>() : end_step_d<2>(); }
+
+template <int D>
+bool Scene::end_step_d() {
   const ContactModel* cm = profile_->contact();
   if (!cm) return false;
   ensure_neighbors(state);
+  const NeighborList<D>& nl = list<D>();
   const double R2 = 2 * medium_.R_p;
   const auto H = static_cast<std::size_t>(history_size_);
   const ContactConstants& cc = cm->constants();
-  const std::uint32_t* base = neighbors_.begin(0);
-  const std::vector<std::uint32_t>& near = neighbors_.near();
-  const std::vector<std::uint32_t>& near_rows = neighbors_.near_rows();
+  const std::uint32_t* base = nl.begin(0);
+  const std::vector<std::uint32_t>& near = nl.near();
+  const std::vector<std::uint32_t>& near_rows = nl.near_rows();
   const std::size_t n_near = near.size();
   // Three passes over the near entries (those that can be in contact), each
   // thread over its own contiguous share: mark the entries in contact and
@@ -367,9 +472,7 @@ bool Scene::end_step() {
     std::size_t c = 0;
     for (std::size_t e = lo; e < hi; ++e) {
       const std::size_t i = near_rows[e], j = base[near[e]];
-      double dx, dy;
-      separation(state, i, j, dx, dy);
-      const bool in = dx * dx + dy * dy < r2_hx_;  // the pair loop's test
+      const bool in = distance2(state, i, j) < r2_hx_;  // the pair loop's test
       in_contact_[e] = in;
       c += in;
     }
@@ -394,12 +497,21 @@ bool Scene::end_step() {
         changed = true;
       }
       if (H > 0) {
-        double dx, dy;
-        separation(state, i, j, dx, dy);
-        const double r = std::sqrt(dx * dx + dy * dy);
+        double r;
+        Kinematics<D> kin;
+        if constexpr (D == 2) {
+          double dx, dy;
+          separation(state, i, j, dx, dy);
+          r = std::sqrt(dx * dx + dy * dy);
+          kin = kinematics(state, i, j, dx / r, dy / r, 0.5 * r, cc.R_star);
+        } else {
+          const Box3::Vec d = box3_.separation({state.x[i], state.y[i], state.z[i]},
+                                               {state.x[j], state.y[j], state.z[j]});
+          r = std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
+          kin = kinematics3(state, i, j, {d[0] / r, d[1] / r, d[2] / r}, 0.5 * r, cc.R_star);
+        }
         const ContactGeom g = cm->geometry(r - R2);
         geom_cache_[k] = g;  // the pair loop at this state reuses it
-        const PairKinematics kin = kinematics(state, i, j, dx / r, dy / r, 0.5 * r, cc.R_star);
         for (std::size_t t = 0; t < contact_terms_.size(); ++t) {
           double* hp = hp0 + history_offsets_[t];
           const int m = contact_terms_[t]->history_size();
@@ -488,13 +600,16 @@ double Scene::potential_energy(const State& s) const {
         if (H < term->range()) U += term->energy(H);
       }
   if (has_pair_terms())
-    for_each_pair(s, profile_->range(), [&](std::size_t, std::size_t, double, double, double r) {
+    for_each_pair(s, profile_->range(), [&](std::size_t, std::size_t, double r) {
       U += profile_->energy(r - 2 * medium_.R_p);
     });
   return U;
 }
 
 double Scene::kinetic_energy(const State& s) const {
+  if (s.three_d())
+    return 0.5 * mass_ * (s.vx.square() + s.vy.square() + s.vz.square()).sum() +
+           0.5 * inertia_ * (s.omega_x.square() + s.omega_y.square() + s.omega.square()).sum();
   return 0.5 * mass_ * (s.vx.square() + s.vy.square()).sum() +
          0.5 * inertia_ * s.omega.square().sum();
 }

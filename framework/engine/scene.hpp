@@ -84,10 +84,23 @@ class Scene {
   void restore_contacts(std::vector<Contact> contacts, std::vector<double> history);
 
   std::uint64_t rhs_evaluations() const { return rhs_evaluations_; }
+  // The neighbour list of a 2D scene (neighbors()) and of a 3D one.
   const NeighborList<2>& neighbors() const { return neighbors_; }
+  const NeighborList<3>& neighbors3() const { return neighbors3_; }
+  // The neighbour list's pairs and builds so far.
+  std::size_t neighbor_pairs() const {
+    return dim_ == 3 ? neighbors3_.pairs() : neighbors_.pairs();
+  }
+  std::uint64_t neighbor_builds() const {
+    return dim_ == 3 ? neighbors3_.builds() : neighbors_.builds();
+  }
 
-  // The domain's box (its periodic axes and walls), fixed at set-up.
+  // The dimension of the scene (its domain's): 2 or 3.
+  int dimension() const { return dim_; }
+  // The domain's box (its periodic axes and walls), fixed at set-up: box() in
+  // 2D, box3() in 3D.
   const Box2& box() const { return box_; }
+  const Box3& box3() const { return box3_; }
   // dx reduced to its nearest periodic image of period L (Box::nearest_image).
   static double nearest_image(double dx, double L, double inv_L) {
     return Box2::nearest_image(dx, L, inv_L);
@@ -98,22 +111,39 @@ class Scene {
     dx = d[0];
     dy = d[1];
   }
+  // The squared centre distance of i and j at their nearest image (2D or 3D).
+  double distance2(const State& s, std::size_t i, std::size_t j) const {
+    if (dim_ == 3) {
+      const Box3::Vec d = box3_.separation({s.x[i], s.y[i], s.z[i]}, {s.x[j], s.y[j], s.z[j]});
+      return d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
+    }
+    double dx, dy;
+    separation(s, i, j, dx, dy);
+    return dx * dx + dy * dy;
+  }
   // Total potential energy (pair + wall) of state s, J.
   double potential_energy(const State& s) const;
   double kinetic_energy(const State& s) const;
 
  private:
-  // The pairs of neighbour rows [begin, end) into f. The loop keeps the
-  // box's period along x and its inverse as locals and images dx alone (the
-  // one periodic axis of a 2D box, Box2::nearest_image). In 3D the state and
-  // this loop take the dimension D as a template parameter: D coordinate and
-  // velocity arrays, the periods and inverses of the periodic axes as local
-  // arrays, the image taken per periodic axis in Box<D>::separation's order
-  // (a sheared box's gradient axis first, shifting the flow component by its
-  // image count times the offset); the spin becomes a vector and the
-  // tangential terms act in the tangent plane (MODEL.md §8).
+  // The pairs of neighbour rows [begin, end) into f, in D dimensions (one
+  // template for both). In 2D the loop keeps the box's period along x and its
+  // inverse as locals and images dx alone (the one periodic axis of a 2D
+  // box, Box2::nearest_image); in 3D it takes the images of Box3::separation.
+  // The contact terms see Kinematics<D>: scalars along t and z in 2D,
+  // vectors in the tangent plane and spins in 3D (MODEL.md §8).
+  template <int D>
   void pair_rows(const State& s, std::size_t begin, std::size_t end, const double* hist,
                  double* hist_rate, Forces& f) const;
+  template <int D>
+  bool end_step_d();
+  template <int D>
+  NeighborList<D>& list() const {
+    if constexpr (D == 3)
+      return neighbors3_;
+    else
+      return neighbors_;
+  }
   // Particle (fluid) and wall forces on particles [begin, end), added to f.
   void particle_forces(const State& s, std::size_t begin, std::size_t end, Forces& f) const;
   // The neighbour list for state s, with pair_slot_ matching it.
@@ -157,10 +187,13 @@ class Scene {
   void update_row_cost();
   std::vector<std::size_t> end_step_counts_;
   Box2 box_;
+  Box3 box3_;
+  int dim_ = 2;
   double mass_ = 0, inertia_ = 0;
   mutable std::uint64_t rhs_evaluations_ = 0;
   static constexpr int kMaxHistory = 16;
   mutable NeighborList<2> neighbors_;
+  mutable NeighborList<3> neighbors3_;
   mutable std::vector<Forces> thread_forces_;  // rebuilt lazily for whatever state is evaluated
 };
 

@@ -2,6 +2,9 @@
 // The flat state of a scene, for generic ODE integrators: the integrated state
 // as one vector
 //   [x(N) y(N) vx(N) vy(N) omega(N) history(H)]
+// in 2D and
+//   [x y z vx vy vz omega_x omega_y omega (N each) history(H)]
+// in 3D
 // (N particles, H contact-history entries), its right-hand side, the scale of
 // each component (what makes an absolute tolerance meaningful), and a check
 // that the scene's state is finite.
@@ -14,9 +17,7 @@
 namespace coagulum::ode {
 
 // The length of the flat state; it changes when contacts are made or broken.
-inline std::size_t flat_size(const Scene& scene) {
-  return 5 * scene.state.size() + scene.history.size();
-}
+std::size_t flat_size(const Scene& scene);
 // Copies the scene's state and history into y (flat_size(scene) entries).
 void pack(const Scene& scene, double* y);
 // Copies y (flat_size(scene) entries) into the scene's state and history; the
