@@ -5,7 +5,6 @@
 #include <fmt/format.h>
 
 #include <cmath>
-#include <random>
 #include <string>
 #include <vector>
 
@@ -13,7 +12,7 @@
 #include "framework/api/error.hpp"
 #include "framework/api/registry.hpp"
 #include "framework/engine/capacity.hpp"
-#include "framework/engine/cell_grid.hpp"
+#include "framework/engine/packing.hpp"
 
 namespace coagulum {
 namespace {
@@ -66,49 +65,21 @@ class ShearCell3d final : public Domain {
   double volume() const override { return L_ * H_ * W_; }
 
  private:
-  // Random sequential addition on the cell grid, no two surfaces closer than
-  // min_gap, none closer to a wall than min_gap; each particle moving with
-  // the flow at its centre and spinning with the fluid.
+  // Dense random placement (pack_spheres: up to phi = 0.6, beyond where
+  // random sequential addition stops), no two surfaces closer than min_gap,
+  // none closer to a wall than min_gap; each particle moving with the flow at
+  // its centre and spinning with the fluid.
   void place(State& s, std::uint64_t seed) const {
-    const std::size_t n = n_;
-    const double R = m_.R_p, d_min = 2 * R + min_gap_;
-    const Box3 b = box3();
-    CellGrid<3> grid;
-    grid.layout(b, d_min, 2.0 * static_cast<double>(n) + 16);
-    std::vector<std::vector<std::uint32_t>> cells(grid.cells());
-    std::mt19937_64 rng(seed);
-    std::uniform_real_distribution<double> ux(0, L_), uy(R + min_gap_, H_ - R - min_gap_),
-        uz(0, W_);
-    s.resize(n, 3);
+    const auto p = pack_spheres(box3(), n_, m_.R_p, min_gap_, seed);
+    s.resize(n_, 3);
     s.t = 0;
-    const std::uint64_t max_attempts = 2000 * static_cast<std::uint64_t>(n) + 100000;
-    std::uint64_t attempts = 0;
-    for (std::size_t k = 0; k < n;) {
-      if (++attempts > max_attempts)
-        throw Error(fmt::format(
-            "random placement reached only phi = {:.4f} ({} of {} particles) after {} attempts; "
-            "phi = {:g} is beyond what random sequential addition reaches here (about 0.3)",
-            static_cast<double>(k) * 4.0 / 3.0 * pi * R * R * R / volume(), k, n, max_attempts,
-            phi_));
-      const Box3::Vec p{ux(rng), uy(rng), uz(rng)};
-      const std::size_t c = grid.cell_of(p);
-      bool ok = true;
-      grid.for_each_neighbor_cell(c, [&](std::size_t c1) {
-        for (std::size_t q = 0; ok && q < cells[c1].size(); ++q) {
-          const std::uint32_t j = cells[c1][q];
-          const Box3::Vec d = b.separation(p, {s.x[j], s.y[j], s.z[j]});
-          if (d[0] * d[0] + d[1] * d[1] + d[2] * d[2] < d_min * d_min) ok = false;
-        }
-      });
-      if (!ok) continue;
-      s.x[k] = p[0];
-      s.y[k] = p[1];
-      s.z[k] = p[2];
-      double uy_ = 0;
-      fluid_velocity(p[0], p[1], s.vx[k], uy_);
+    for (std::size_t k = 0; k < n_; ++k) {
+      s.x[k] = p[k][0];
+      s.y[k] = p[k][1];
+      s.z[k] = p[k][2];
+      double uy = 0;
+      fluid_velocity(p[k][0], p[k][1], s.vx[k], uy);
       s.omega[k] = fluid_rotation();
-      cells[c].push_back(static_cast<std::uint32_t>(k));
-      ++k;
     }
   }
   double L_, H_, W_, phi_, G_, min_gap_;

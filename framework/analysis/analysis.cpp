@@ -36,9 +36,10 @@ BondGraph bond_graph(const std::array<const double*, D>& p, std::size_t n, const
   BondGraph bg;
   const double r_c = 2 * g.R_p + g.h_bond, r2 = r_c * r_c;
   Box<D> box;
-  if (g.periodic_x) box = box.with_period(0, g.Lx);
   if constexpr (D == 3)
-    if (g.periodic_z) box = box.with_period(2, g.Lz);
+    box = g.box3;
+  else if (g.periodic_x)
+    box = box.with_period(0, g.Lx);
 
   // Keep the grid O(N) however sparse the particles are: at most ~2 cells
   // per particle.
@@ -326,8 +327,6 @@ ClusterStats find_aggregates(const Eigen::ArrayXd& x, const Eigen::ArrayXd& y,
   if (x.size() != y.size() || (g.dim == 3 && z.size() != x.size()))
     throw Error(fmt::format("find_aggregates: {} x, {} y and {} z coordinates", x.size(), y.size(),
                             z.size()));
-  if (g.dim == 3 && g.periodic_z && !(g.Lz > 0 && std::isfinite(g.Lz)))
-    throw Error(fmt::format("find_aggregates: periodic Lz = {} must be > 0", g.Lz));
   if (g.dim == 3 && !z.isFinite().all())
     throw Error("find_aggregates: non-finite particle position");
   if (!(g.R_p > 0)) throw Error(fmt::format("find_aggregates: R_p = {} must be > 0", g.R_p));

@@ -6,20 +6,22 @@
 #include <string>
 #include <vector>
 
+#include "framework/api/box.hpp"
 #include "framework/api/params.hpp"
 
 namespace coagulum {
 
 // When two particles are bonded: surface gap h < h_bond (default: the scene's
-// h_x), with minimum image along a periodic x (and, in 3D, z).
+// h_x), with minimum image along a periodic x; in 3D (dim 3) at the nearest
+// image of box3, Lees-Edwards images at their offset of the sample's time
+// included.
 struct BondGeometry {
   double R_p = 0;
   double h_bond = 0;
   bool periodic_x = false;
   double Lx = 0;
   int dim = 2;
-  bool periodic_z = false;  // 3D
-  double Lz = 0;            // 3D
+  Box3 box3;  // 3D
 };
 
 // One sample's aggregate statistics.

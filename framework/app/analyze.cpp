@@ -26,7 +26,7 @@ AnalysisSetup analysis_setup(const Scenario& sc, const Scene& scene, std::size_t
   a.bonds = {sc.medium.R_p, h_bond, d.periodic_x(), d.Lx()};
   if (scene.dimension() == 3) {
     const Box3& b = scene.box3();
-    a.bonds = {sc.medium.R_p, h_bond, b.periodic(0), b.period(0), 3, b.periodic(2), b.period(2)};
+    a.bonds = {sc.medium.R_p, h_bond, b.periodic(0), b.period(0), 3, b};
   }
   a.params = KineticsParams(sc.analysis);
   a.inputs = {

@@ -276,8 +276,10 @@ RunResult run_in(const Scenario& sc, const RunOptions& opt) {
       throw Error(fmt::format("the run stops before sample {}: {}; {}", k, why, kept()));
     }
     const auto output_start = std::chrono::steady_clock::now();
+    BondGeometry bonds = analysis.bonds;
+    if (scene->dimension() == 3) bonds.box3 = scene->box3_at(scene->state.t);
     const ClusterStats stats =
-        find_aggregates(scene->state.x, scene->state.y, scene->state.z, analysis.bonds, &labels);
+        find_aggregates(scene->state.x, scene->state.y, scene->state.z, bonds, &labels);
     series.push_back({t, stats});
     // The run ends at t_end, or at the first sample before it where n_p has
     // levelled off (with a last frame and checkpoint there, as at t_end).

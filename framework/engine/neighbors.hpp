@@ -11,8 +11,9 @@
 // taking its State); NeighborList<3> is instantiated for the 3D engine. With
 // a sheared (Lees-Edwards) box, the box given to configure() fixes the image
 // offset of the build: a box whose offset moves with time is passed anew
-// (configure) before each build, and stale() must then count the offset's
-// change since the build as a displacement of G L_gradient t along the flow.
+// (set_box) before each build. Its images then move with the affine flow
+// extended across the faces (the offset grows at G L_gradient), so that the
+// displacements stale() measures from the affine motion need no correction.
 #include <array>
 #include <cstdint>
 #include <vector>
@@ -34,6 +35,9 @@ class NeighborList {
   // r_near: entries closer than this at the build are listed once more as
   // near(); until the next build only they can come closer than r_near - skin.
   void configure(double r_cut, double skin, const Box<D>& box, double G = 0, double r_near = 0);
+  // The box of the next build (a sheared box at its current offset), the
+  // list kept until then.
+  void set_box(const Box<D>& box) { box_ = box; }
   // Whether the list may miss a pair of the n points p at time t.
   bool stale(double t, const Points& p, std::size_t n) const;
   void build(double t, const Points& p, std::size_t n);

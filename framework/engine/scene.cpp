@@ -149,9 +149,14 @@ void Scene::set_exact_drag(bool on) {
 }
 
 void Scene::ensure_neighbors(const State& s) const {
-  if (dim_ == 3)
-    neighbors3_.ensure(s.t, {s.x.data(), s.y.data(), s.z.data()}, s.size());
-  else
+  if (dim_ == 3) {
+    const NeighborList<3>::Points p{s.x.data(), s.y.data(), s.z.data()};
+    if (neighbors3_.stale(s.t, p, s.size())) {
+      // A sheared box's images move: the list is built at the offset of now.
+      if (box3_.sheared()) neighbors3_.set_box(box3_at(s.t));
+      neighbors3_.build(s.t, p, s.size());
+    }
+  } else
     neighbors_.ensure(s);
   if (slots_build_ == neighbor_builds()) return;
   slots_build_ = neighbor_builds();
@@ -211,9 +216,12 @@ PairKinematics kinematics(const State& s, std::size_t i, std::size_t j, double n
 // In 3D (MODEL.md §8): v^r = (v_i + Omega_i x l n) - (v_j - Omega_j x l n),
 // the slip its part in the tangent plane.
 Vec3 spin(const State& s, std::size_t i) { return {s.omega_x[i], s.omega_y[i], s.omega[i]}; }
+// With Lees-Edwards images, j's image `m` periods down the gradient axis
+// moves at v_j - m G L_y along the flow: image_dv = m G L_y is added to the
+// flow component of v_i - v_j.
 Kinematics<3> kinematics3(const State& s, std::size_t i, std::size_t j, const Vec3& n, double lever,
-                          double R_star) {
-  const Vec3 rv{s.vx[i] - s.vx[j], s.vy[i] - s.vy[j], s.vz[i] - s.vz[j]};
+                          double R_star, double image_dv) {
+  const Vec3 rv{s.vx[i] - s.vx[j] + image_dv, s.vy[i] - s.vy[j], s.vz[i] - s.vz[j]};
   const Vec3 wi = spin(s, i), wj = spin(s, j);
   Kinematics<3> k;
   k.n = n;
@@ -338,7 +346,9 @@ void Scene::pair_rows(const State& s, std::size_t begin, std::size_t end, const 
   const double* y = s.y.data();
   [[maybe_unused]] const double* z = D == 3 ? s.z.data() : nullptr;
   [[maybe_unused]] double* fz = D == 3 ? f.fz.data() : nullptr;
-  [[maybe_unused]] const Box3 box3 = box3_;
+  [[maybe_unused]] const Box3 box3 = box3_at(s.t);
+  [[maybe_unused]] const bool sheared = box3.sheared();
+  [[maybe_unused]] const double inv_Lg = box3.inverse_period(1), dv_image = image_velocity();
   for (std::size_t i = begin; i < end; ++i) {
     const std::uint32_t* row_end = nl.end(i);
     for (const std::uint32_t* p = nl.begin(i); p != row_end; ++p) {
@@ -383,7 +393,9 @@ void Scene::pair_rows(const State& s, std::size_t begin, std::size_t end, const 
       if constexpr (D == 2)
         k = kinematics(s, i, j, nx, ny, lever, cc->R_star);
       else
-        k = kinematics3(s, i, j, {nx, ny, dz * inv_r}, lever, cc->R_star);
+        k = kinematics3(
+            s, i, j, {nx, ny, dz * inv_r}, lever, cc->R_star,
+            sheared ? dv_image * static_cast<double>(Box3::image_count(y[j] - y[i], inv_Lg)) : 0.0);
       const double* hp = zeros;
       double* rp = nullptr;
       if (history_size_ > 0) {
@@ -505,10 +517,15 @@ bool Scene::end_step_d() {
           r = std::sqrt(dx * dx + dy * dy);
           kin = kinematics(state, i, j, dx / r, dy / r, 0.5 * r, cc.R_star);
         } else {
-          const Box3::Vec d = box3_.separation({state.x[i], state.y[i], state.z[i]},
-                                               {state.x[j], state.y[j], state.z[j]});
+          const Box3 b = box3_at(state.t);
+          const Box3::Vec d = b.separation({state.x[i], state.y[i], state.z[i]},
+                                           {state.x[j], state.y[j], state.z[j]});
           r = std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
-          kin = kinematics3(state, i, j, {d[0] / r, d[1] / r, d[2] / r}, 0.5 * r, cc.R_star);
+          const double dv =
+              b.sheared() ? image_velocity() * static_cast<double>(Box3::image_count(
+                                                   state.y[j] - state.y[i], b.inverse_period(1)))
+                          : 0.0;
+          kin = kinematics3(state, i, j, {d[0] / r, d[1] / r, d[2] / r}, 0.5 * r, cc.R_star, dv);
         }
         const ContactGeom g = cm->geometry(r - R2);
         geom_cache_[k] = g;  // the pair loop at this state reuses it

@@ -101,6 +101,20 @@ class Scene {
   // 2D, box3() in 3D.
   const Box2& box() const { return box_; }
   const Box3& box3() const { return box3_; }
+  // The 3D box at time t: with Lees-Edwards images (lees_edwards_3d) the
+  // image offset is Delta = G L_y t, taken modulo L_x (MODEL.md §8); any other
+  // box does not change.
+  Box3 box3_at(double t) const {
+    if (!box3_.sheared()) return box3_;
+    const double L_f = box3_.period(0), L_g = box3_.period(1);
+    return box3_.with_shear_offset(std::fmod(domain_->shear_rate() * L_g * t, L_f));
+  }
+  // The velocity of the image of a particle `images` periods up the
+  // gradient axis relative to the particle's own: G L_y along the flow per
+  // period (0 unless sheared).
+  double image_velocity() const {
+    return box3_.sheared() ? domain_->shear_rate() * box3_.period(1) : 0.0;
+  }
   // dx reduced to its nearest periodic image of period L (Box::nearest_image).
   static double nearest_image(double dx, double L, double inv_L) {
     return Box2::nearest_image(dx, L, inv_L);
@@ -114,7 +128,8 @@ class Scene {
   // The squared centre distance of i and j at their nearest image (2D or 3D).
   double distance2(const State& s, std::size_t i, std::size_t j) const {
     if (dim_ == 3) {
-      const Box3::Vec d = box3_.separation({s.x[i], s.y[i], s.z[i]}, {s.x[j], s.y[j], s.z[j]});
+      const Box3::Vec d =
+          box3_at(s.t).separation({s.x[i], s.y[i], s.z[i]}, {s.x[j], s.y[j], s.z[j]});
       return d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
     }
     double dx, dy;
