@@ -101,7 +101,7 @@ TEST_CASE("a trajectory of format 2 holds the spins and a 3-dimensional box of 2
   CHECK_THROWS_AS(r.spins(16, omega), Error);
 }
 
-TEST_CASE("a trajectory of format 1 reads, and a run resumed from it continues in format 1") {
+TEST_CASE("a trajectory of format 1 reads - and a run resumed from it continues in format 1") {
   TempDir dir;
   const std::string old_dir = copy_format1(dir);
   {

@@ -93,13 +93,21 @@ Summary analyze_trajectory(const std::string& path, std::optional<double> h_bond
   TrajectoryReader in(path);
   const Scenario sc = parse_scenario(in.scenario_yaml(), path + ":/parameters/scenario_yaml");
   auto scene = Scene::build(compose(sc), false);
+  if (in.model_dimension() != scene->dimension())
+    throw Error(fmt::format("{}: the file holds a {}D run, its scenario's domain '{}' is {}D", path,
+                            in.model_dimension(), sc.domain_kind, scene->dimension()));
   const AnalysisSetup a = analysis_setup(sc, *scene, in.particles(), h_bond);
   const auto times = in.frame_times();
   std::vector<SeriesPoint> series;
-  Eigen::ArrayXd x, y;
+  Eigen::ArrayXd x, y, z;
   for (std::size_t k = 0; k < in.frames(); ++k) {
-    in.positions(k, x, y);
-    series.push_back({times[k], find_aggregates(x, y, a.bonds)});
+    if (in.three_d()) {  // the aggregates of spheres, with z
+      in.positions(k, x, y, z);
+      series.push_back({times[k], find_aggregates(x, y, z, a.bonds)});
+    } else {
+      in.positions(k, x, y);
+      series.push_back({times[k], find_aggregates(x, y, a.bonds)});
+    }
   }
   SummaryBuilder b;
   b.add("scenario", std::string(sc.name), "-");

@@ -35,11 +35,18 @@ std::uint64_t seeds_stream(std::uint64_t s) {
   return s ^ (s >> 31);
 }
 
+// The fluid's motion at each particle: its velocity in the plane (the flow
+// has no z component) and its rotation about z.
 void fluid_motion(const Domain& d, State& s, std::size_t from) {
   for (std::size_t k = from; k < s.size(); ++k) {
     const auto i = static_cast<Eigen::Index>(k);
     d.fluid_velocity(s.x[i], s.y[i], s.vx[i], s.vy[i]);
     s.omega[i] = d.fluid_rotation();
+    if (s.three_d()) {
+      s.vz[i] = 0;
+      s.omega_x[i] = 0;
+      s.omega_y[i] = 0;
+    }
   }
 }
 
@@ -61,19 +68,27 @@ std::vector<std::string> split(const std::string& line) {
 }
 
 // A CSV configuration (docs/scenarios.md): '#' lines and blank lines are
-// skipped; the first other line names the columns (x, y required; vx and vy
-// together; omega), each further line one particle.
+// skipped; the first other line names the columns, each further line one
+// particle. For a 2D domain: x, y required; vx and vy together; omega. For a
+// 3D domain: x, y, z required; vx, vy and vz together; omega_x, omega_y and
+// omega (the z component) together.
 struct Csv {
   State s;
   bool velocities = false, spins = false;
 };
 
-Csv read_csv(const std::string& path) {
+Csv read_csv(const std::string& path, int dim) {
   std::ifstream in(path);
   if (!in) throw Error(fmt::format("{}: cannot open the CSV file", path));
-  const std::vector<std::string> known = {"x", "y", "vx", "vy", "omega"};
+  // Indices 0-4 are the 2D columns, 5-8 those only a 3D configuration has.
+  const std::vector<std::string> known = {"x", "y",  "vx",      "vy",     "omega",
+                                          "z", "vz", "omega_x", "omega_y"};
+  const bool three = dim == 3;
+  const char* expected = three ? "expected x, y, z and optionally vx, vy, vz, omega_x, omega_y, "
+                                 "omega"
+                               : "expected x, y and optionally vx, vy, omega";
   std::vector<int> column;  // per field: its index in `known`
-  std::vector<std::array<double, 5>> rows;
+  std::vector<std::array<double, 9>> rows;
   std::string line;
   std::size_t line_no = 0;
   while (std::getline(in, line)) {
@@ -86,27 +101,39 @@ Csv read_csv(const std::string& path) {
       for (const std::string& f : fields) {
         const auto k = std::find(known.begin(), known.end(), f);
         if (k == known.end())
-          throw Error(fmt::format(
-              "{}:{}: the header names the column '{}'; expected x, y and optionally vx, vy, "
-              "omega",
-              path, line_no, f));
+          throw Error(fmt::format("{}:{}: the header names the column '{}'; {}", path, line_no, f,
+                                  expected));
         const int c = static_cast<int>(k - known.begin());
+        if (c >= 5 && !three)
+          throw Error(
+              fmt::format("{}:{}: the header names the column '{}' of a 3D configuration, and the "
+                          "scenario's domain is 2D; {}",
+                          path, line_no, f, expected));
         if (!seen.insert(c).second)
           throw Error(
               fmt::format("{}:{}: the header names the column '{}' twice", path, line_no, f));
         column.push_back(c);
       }
-      if (!seen.count(0) || !seen.count(1))
-        throw Error(fmt::format("{}:{}: the header needs the columns x and y", path, line_no));
-      if (seen.count(2) != seen.count(3))
+      if (!seen.count(0) || !seen.count(1) || (three && !seen.count(5)))
+        throw Error(fmt::format("{}:{}: the header needs the columns {}", path, line_no,
+                                three ? "x, y and z (the scenario's domain is 3D)" : "x and y"));
+      if (!three && seen.count(2) != seen.count(3))
         throw Error(fmt::format("{}:{}: the header names one of vx and vy: give both or neither",
                                 path, line_no));
+      if (three && !(seen.count(2) == seen.count(3) && seen.count(3) == seen.count(6)))
+        throw Error(
+            fmt::format("{}:{}: the header names some of vx, vy and vz: give all three or none",
+                        path, line_no));
+      if (three && !(seen.count(4) == seen.count(7) && seen.count(7) == seen.count(8)))
+        throw Error(fmt::format(
+            "{}:{}: the header names some of omega_x, omega_y and omega: give all three or none",
+            path, line_no));
       continue;
     }
     if (fields.size() != column.size())
       throw Error(fmt::format("{}:{}: {} values, the header names {} columns", path, line_no,
                               fields.size(), column.size()));
-    std::array<double, 5> r{};
+    std::array<double, 9> r{};
     for (std::size_t k = 0; k < fields.size(); ++k) {
       const std::string& f = fields[k];
       const char* b = f.c_str();
@@ -125,11 +152,12 @@ Csv read_csv(const std::string& path) {
   }
   if (in.bad()) throw Error(fmt::format("{}: cannot read the CSV file", path));
   if (column.empty())
-    throw Error(fmt::format("{}: no header line (x,y,...) and no particles", path));
+    throw Error(fmt::format("{}: no header line ({}) and no particles", path,
+                            three ? "x,y,z,..." : "x,y,..."));
   Csv c;
   c.velocities = std::find(column.begin(), column.end(), 2) != column.end();
   c.spins = std::find(column.begin(), column.end(), 4) != column.end();
-  c.s.resize(rows.size());
+  c.s.resize(rows.size(), dim);
   for (std::size_t k = 0; k < rows.size(); ++k) {
     const auto i = static_cast<Eigen::Index>(k);
     c.s.x[i] = rows[k][0];
@@ -137,6 +165,12 @@ Csv read_csv(const std::string& path) {
     c.s.vx[i] = rows[k][2];
     c.s.vy[i] = rows[k][3];
     c.s.omega[i] = rows[k][4];
+    if (three) {
+      c.s.z[i] = rows[k][5];
+      c.s.vz[i] = rows[k][6];
+      c.s.omega_x[i] = rows[k][7];
+      c.s.omega_y[i] = rows[k][8];
+    }
   }
   return c;
 }
@@ -154,16 +188,18 @@ State read_initial_configuration(const Scenario& sc, const Scene& scene) {
   auto fail = [&](const std::string& key, const std::string& why) {
     return Error(fmt::format("{}: initial.{}: {}", sc.source, key, why));
   };
+  const int dim = d.dimension();
+  const bool three = dim == 3;
   State s;
   bool spins = false;
   const std::string ext = path.size() >= 4 ? path.substr(path.size() - 4) : path;
   try {
     if (ext == ".csv") {
-      Csv c = read_csv(path);
+      Csv c = read_csv(path, dim);
       if (take_velocities && !c.velocities)
         throw fail("velocities", fmt::format("'file' asks for the file's velocities, and {} has "
-                                             "no columns vx, vy",
-                                             path));
+                                             "no columns {}",
+                                             path, three ? "vx, vy, vz" : "vx, vy"));
       s = std::move(c.s);
       spins = c.spins;
     } else {
@@ -176,26 +212,59 @@ State read_initial_configuration(const Scenario& sc, const Scene& scene) {
                    fmt::format("frame {} of {}, which holds {} frame{} (0 to {}, or -1 "
                                "to -{} from the end)",
                                asked, path, frames, frames == 1 ? "" : "s", frames - 1, frames));
-      // The box: the trajectory's must be the scenario's.
-      const bool periodic = d.periodic_x();
-      const double Lx = d.Lx(), Ly = periodic && Lx > 0 ? d.area() / Lx : 0;
-      if (r.periodic_x() != periodic ||
-          (periodic && (!close_to(r.Lx(), Lx) || !close_to(r.Ly(), Ly))))
+      // The model's dimension and the box: the trajectory's must be the scenario's.
+      if (r.model_dimension() != dim)
         throw fail("file",
-                   fmt::format("{}: its box ({}) is not the scenario's ({})", path,
-                               r.periodic_x()
-                                   ? fmt::format("{:.9g} x {:.9g} m, periodic in x", r.Lx(), r.Ly())
-                                   : std::string("unbounded"),
-                               periodic ? fmt::format("{:.9g} x {:.9g} m, periodic in x", Lx, Ly)
-                                        : std::string("unbounded")));
-      s.resize(r.particles());
-      r.positions(static_cast<std::size_t>(f), s.x, s.y);
+                   fmt::format("{}: it holds a {}D run, and the scenario's domain {} is {}D", path,
+                               r.model_dimension(), sc.domain_kind, dim));
+      if (three) {
+        const Box3 b = d.box3();
+        const double H = b.walled(1) ? b.hi(1) - b.lo(1) : 0;
+        auto text = [](bool px, bool pz, double L, double h, double W) {
+          if (!px && !pz) return std::string("unbounded");
+          return fmt::format("{:.9g} x {:.9g} x {:.9g} m, periodic in {}", L, h, W,
+                             px && pz ? "x and z"
+                             : px     ? "x"
+                                      : "z");
+        };
+        if (r.periodic_x() != b.periodic(0) || r.periodic_z() != b.periodic(2) ||
+            (b.periodic(0) && !close_to(r.Lx(), b.period(0))) ||
+            (b.periodic(2) && !close_to(r.Lz(), b.period(2))) ||
+            ((b.periodic(0) || b.periodic(2)) && !close_to(r.Ly(), H)))
+          throw fail("file",
+                     fmt::format("{}: its box ({}) is not the scenario's ({})", path,
+                                 text(r.periodic_x(), r.periodic_z(), r.Lx(), r.Ly(), r.Lz()),
+                                 text(b.periodic(0), b.periodic(2), b.period(0), H, b.period(2))));
+      } else {
+        const bool periodic = d.periodic_x();
+        const double Lx = d.Lx(), Ly = periodic && Lx > 0 ? d.area() / Lx : 0;
+        if (r.periodic_x() != periodic ||
+            (periodic && (!close_to(r.Lx(), Lx) || !close_to(r.Ly(), Ly))))
+          throw fail("file",
+                     fmt::format("{}: its box ({}) is not the scenario's ({})", path,
+                                 r.periodic_x() ? fmt::format("{:.9g} x {:.9g} m, periodic in x",
+                                                              r.Lx(), r.Ly())
+                                                : std::string("unbounded"),
+                                 periodic ? fmt::format("{:.9g} x {:.9g} m, periodic in x", Lx, Ly)
+                                          : std::string("unbounded")));
+      }
+      const auto frame = static_cast<std::size_t>(f);
+      s.resize(r.particles(), dim);
+      if (three)
+        r.positions(frame, s.x, s.y, s.z);
+      else
+        r.positions(frame, s.x, s.y);
       if (take_velocities) {
-        r.velocities(static_cast<std::size_t>(f), s.vx, s.vy);
+        if (three)
+          r.velocities(frame, s.vx, s.vy, s.vz);
+        else
+          r.velocities(frame, s.vx, s.vy);
         // Files of format 1 hold no spins: then the fluid's (below).
         spins = r.has_spins();
-        if (spins) r.spins(static_cast<std::size_t>(f), s.omega);
-        if (spins && !s.omega.isFinite().all())
+        if (spins && three) r.spins(frame, s.omega_x, s.omega_y, s.omega);
+        if (spins && !three) r.spins(frame, s.omega);
+        if (spins && (!s.omega.isFinite().all() || !s.omega_x.isFinite().all() ||
+                      !s.omega_y.isFinite().all()))
           throw fail("file", fmt::format("{}: frame {} has an angular velocity that is not finite",
                                          path, f));
       }
@@ -215,7 +284,7 @@ State read_initial_configuration(const Scenario& sc, const Scene& scene) {
   if (n == 0) throw fail("file", fmt::format("{} holds no particles", path));
   for (std::size_t k = 0; k < n; ++k) {
     const auto i = static_cast<Eigen::Index>(k);
-    if (!std::isfinite(s.vx[i]) || !std::isfinite(s.vy[i]))
+    if (!std::isfinite(s.vx[i]) || !std::isfinite(s.vy[i]) || (three && !std::isfinite(s.vz[i])))
       throw fail("file", fmt::format("{}: particle {} has a velocity that is not finite", path, k));
   }
   StartRule rule;
@@ -226,7 +295,9 @@ State read_initial_configuration(const Scenario& sc, const Scene& scene) {
     rule.contact_lo = cc.h_primary_min - cc.delta_c;
     rule.contact_hi = scene.profile().h_x();
   }
-  if (const std::string why = start_problem<2>(d.box(), {s.x.data(), s.y.data()}, n, rule);
+  if (const std::string why =
+          three ? start_problem<3>(d.box3(), {s.x.data(), s.y.data(), s.z.data()}, n, rule)
+                : start_problem<2>(d.box(), {s.x.data(), s.y.data()}, n, rule);
       !why.empty())
     throw fail("file", fmt::format("{}: {}{}", path, why,
                                    sc.initial.has("min_gap") ? ""
@@ -234,8 +305,12 @@ State read_initial_configuration(const Scenario& sc, const Scene& scene) {
                                                                "gap; the domain's by default)"));
   if (!take_velocities) {
     fluid_motion(d, s, 0);
-  } else if (!spins) {
-    for (std::size_t k = 0; k < n; ++k) s.omega[static_cast<Eigen::Index>(k)] = d.fluid_rotation();
+  } else if (!spins) {  // the fluid's rotation, about z
+    for (std::size_t k = 0; k < n; ++k) {
+      const auto i = static_cast<Eigen::Index>(k);
+      s.omega[i] = d.fluid_rotation();
+      if (three) s.omega_x[i] = s.omega_y[i] = 0;
+    }
   }
   return s;
 }
@@ -252,7 +327,13 @@ std::unique_ptr<Scene> build_scene(const Scenario& sc, Composition c, bool fresh
     return scene;
   }
   // Seeded: the aggregates first, then the rest of the domain's particles
-  // around them; seeds are part of the count the domain's phi gives.
+  // around them; seeds are part of the count the domain's phi gives. Only
+  // in 2D so far.
+  if (d.dimension() != 2)
+    throw Error(fmt::format(
+        "{}: initial.kind: seeded starts are placed only in 2D domains (shear_cell_2d); domain "
+        "{} is {}D: start it with kind random or file",
+        sc.source, sc.domain_kind, d.dimension()));
   const ContactModel* cm = scene->profile().contact();
   if (!cm)
     throw Error(fmt::format(

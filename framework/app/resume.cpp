@@ -80,11 +80,13 @@ Checkpoint resume_checkpoint(const Scenario& sc, const std::filesystem::path& ck
   }
   std::string traj_id, traj_yaml;
   std::size_t traj_n = 0;
+  int traj_dim = 2;
   try {
     TrajectoryReader r(traj_path.string());
     traj_id = r.run_id();
     traj_yaml = r.scenario_yaml();
     traj_n = r.particles();
+    traj_dim = r.model_dimension();
   } catch (const Error& e) {
     throw Error(fmt::format("--resume: the trajectory the checkpoint continues cannot be read: {}",
                             e.what()));
@@ -112,6 +114,9 @@ Checkpoint resume_checkpoint(const Scenario& sc, const std::filesystem::path& ck
   if (traj_n != c.state.size())
     throw Error(fmt::format("--resume: {} holds {} particles, {} {}", traj_path.string(), traj_n,
                             ckpt_path.string(), c.state.size()));
+  if (traj_dim != c.state.dim)
+    throw Error(fmt::format("--resume: {} holds a {}D run, {} a {}D state", traj_path.string(),
+                            traj_dim, ckpt_path.string(), c.state.dim));
   return c;
 }
 

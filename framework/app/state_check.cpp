@@ -19,6 +19,15 @@ namespace coagulum {
 std::string state_problem(const Scene& scene, const State& s, double R_p) {
   const Domain& d = scene.domain();
   const std::size_t n = s.size();
+  const bool three = scene.dimension() == 3;
+  if (s.dim != scene.dimension())
+    return fmt::format("it is a {}D state, and the scenario's domain is {}D", s.dim,
+                       scene.dimension());
+  const auto m = static_cast<Eigen::Index>(n);
+  const auto m3 = three ? m : Eigen::Index{0};
+  if (s.y.size() != m || s.vx.size() != m || s.vy.size() != m || s.omega.size() != m ||
+      s.z.size() != m3 || s.vz.size() != m3 || s.omega_x.size() != m3 || s.omega_y.size() != m3)
+    return "its arrays differ in length";
   for (std::size_t i = 0; i < n; ++i) {
     if (!std::isfinite(s.x[i]) || !std::isfinite(s.y[i]) || !std::isfinite(s.vx[i]) ||
         !std::isfinite(s.vy[i]) || !std::isfinite(s.omega[i]))
@@ -26,18 +35,28 @@ std::string state_problem(const Scene& scene, const State& s, double R_p) {
           "particle {} has a value that is not finite (x = {}, y = {}, vx = {}, "
           "vy = {}, omega = {})",
           i, s.x[i], s.y[i], s.vx[i], s.vy[i], s.omega[i]);
-    if (!d.contains(s.x[i], s.y[i]))
+    if (three && (!std::isfinite(s.z[i]) || !std::isfinite(s.vz[i]) ||
+                  !std::isfinite(s.omega_x[i]) || !std::isfinite(s.omega_y[i])))
+      return fmt::format(
+          "particle {} has a value that is not finite (z = {}, vz = {}, omega_x = {}, "
+          "omega_y = {})",
+          i, s.z[i], s.vz[i], s.omega_x[i], s.omega_y[i]);
+    if (three && !d.contains(s.x[i], s.y[i], s.z[i]))
+      return fmt::format(
+          "particle {} at (x, y, z) = ({:.6g}, {:.6g}, {:.6g}) m is outside the domain", i, s.x[i],
+          s.y[i], s.z[i]);
+    if (!three && !d.contains(s.x[i], s.y[i]))
       return fmt::format("particle {} at (x, y) = ({:.6g}, {:.6g}) m is outside the domain", i,
                          s.x[i], s.y[i]);
   }
   // Sorted by x (wrapped, with the images of the first R_p beyond the period),
   // each centre needs comparing only with those less than R_p further on.
-  const Box2 box = d.box();
-  const double L = d.periodic_x() ? d.Lx() : 0;
+  const bool periodic = three ? scene.box3().periodic(0) : d.periodic_x();
+  const double L = periodic ? (three ? scene.box3().period(0) : d.Lx()) : 0;
   std::vector<std::pair<double, std::size_t>> by_x;
   by_x.reserve(n);
   for (std::size_t i = 0; i < n; ++i) {
-    const double x = box.wrap(0, s.x[i]);
+    const double x = three ? scene.box3().wrap(0, s.x[i]) : d.box().wrap(0, s.x[i]);
     by_x.emplace_back(x, i);
     if (L > 0 && x < R_p) by_x.emplace_back(x + L, i);
   }
@@ -46,9 +65,7 @@ std::string state_problem(const Scene& scene, const State& s, double R_p) {
     for (std::size_t b = a + 1; b < by_x.size() && by_x[b].first - by_x[a].first < R_p; ++b) {
       const std::size_t i = by_x[a].second, j = by_x[b].second;
       if (i == j) continue;
-      double dx, dy;
-      scene.separation(s, i, j, dx, dy);
-      if (const double r = std::hypot(dx, dy); r < R_p)
+      if (const double r = std::sqrt(scene.distance2(s, i, j)); r < R_p)
         return fmt::format(
             "particles {} and {} are {:.6g} m apart, centre to centre, less than R_p = {:.6g} m",
             std::min(i, j), std::max(i, j), r, R_p);
@@ -58,17 +75,20 @@ std::string state_problem(const Scene& scene, const State& s, double R_p) {
 
 std::string escape_problem(const Scenario& sc, const Scene& scene, const State& s) {
   const Domain& d = scene.domain();
+  const bool three = s.three_d();
   for (std::size_t i = 0; i < s.size(); ++i) {
-    const double x = s.x[i], y = s.y[i];
-    if (std::isfinite(x) && std::isfinite(y) && d.contains(x, y)) continue;
+    const double x = s.x[i], y = s.y[i], z = three ? s.z[i] : 0.0;
+    const bool finite = std::isfinite(x) && std::isfinite(y) && std::isfinite(z);
+    if (finite && (three ? d.contains(x, y, z) : d.contains(x, y))) continue;
     std::string where = "outside the domain";
     for (const Wall& w : d.walls())
       if (!(w.side * (y - w.y) >= 0)) where = fmt::format("beyond the wall at y = {:.6g} m", w.y);
-    if (!std::isfinite(x) || !std::isfinite(y)) where = "not finite";
+    if (!finite) where = "not finite";
+    const std::string centre = three ? fmt::format("(x, y, z) = ({:.6g}, {:.6g}, {:.6g})", x, y, z)
+                                     : fmt::format("(x, y) = ({:.6g}, {:.6g})", x, y);
     return fmt::format(
-        "particle {} left the domain by t = {:.6g} s: its centre (x, y) = ({:.6g}, {:.6g}) m is "
-        "{} ({})",
-        i, s.t, x, y, where,
+        "particle {} left the domain by t = {:.6g} s: its centre {} m is {} ({})", i, s.t, centre,
+        where,
         sc.has_interaction("hydration_wall") || d.walls().empty()
             ? "a smaller time step (integrator) may keep it in"
             : "nothing keeps particles off the walls without the `hydration_wall` interaction: "

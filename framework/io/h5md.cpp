@@ -7,6 +7,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <array>
 #include <cerrno>
 #include <cmath>
 #include <cstring>
@@ -449,8 +450,9 @@ struct TrajectoryWriter::Impl {
   Series position, velocity, spin, aggregate, edges;
   Series obs[4];
   std::size_t n = 0;
-  bool periodic = false;
-  double Lx = 0;
+  int dim = 2;  // the model's (/parameters@model_dimension)
+  bool periodic = false, periodic_z = false;
+  double Lx = 0, Lz = 0;
   // The file's format: 3 components per vector with angular velocities and
   // time-dependent box edges (format 2), or 2 without either (format 1).
   int components = 3;
@@ -566,10 +568,15 @@ TrajectoryWriter::TrajectoryWriter(const std::string& path, const TrajectoryHead
     : path_(path), impl_(std::make_unique<Impl>()) {
   quiet_hdf5();
   if (h.particles == 0) throw Error(fmt::format("{}: a trajectory needs particles", path));
+  if (h.dimension != 2 && h.dimension != 3)
+    throw Error(fmt::format("{}: a model of dimension {} (2 or 3)", path, h.dimension));
   Impl& m = *impl_;
   m.n = h.particles;
+  m.dim = h.dimension;
   m.periodic = h.periodic_x;
+  m.periodic_z = h.dimension == 3 && h.periodic_z;
   m.Lx = h.Lx;
+  m.Lz = h.Lz;
   bool made = !std::filesystem::exists(path);  // the file here is this writer's to remove
   try {
     m.lock(path, true);
@@ -602,14 +609,16 @@ TrajectoryWriter::TrajectoryWriter(const std::string& path, const TrajectoryHead
     {
       // Three dimensions whatever the model's: the discs of a 2D run lie in
       // the plane z = 0, and the box's z edge is the slab they fill (2 R_p,
-      // not periodic). MDAnalysis reads only 3-dimensional boxes, and edges
-      // only as a time-dependent element of box vectors (which a sheared
-      // box in 3D needs anyway).
+      // not periodic); a 3D shear cell's z edge is its period W. MDAnalysis
+      // reads only 3-dimensional boxes, and edges only as a time-dependent
+      // element of box vectors (which a sheared box in 3D needs anyway).
       Id box = create_group(all, "box");
       const int dim = 3;
       write_attr(box, "dimension", H5T_STD_I32LE, H5T_NATIVE_INT, {}, &dim);
-      write_attr_strs(box, "boundary", {h.periodic_x ? "periodic" : "none", "none", "none"});
-      if (h.periodic_x) {
+      write_attr_strs(
+          box, "boundary",
+          {h.periodic_x ? "periodic" : "none", "none", m.periodic_z ? "periodic" : "none"});
+      if (h.periodic_x || m.periodic_z) {
         m.has_edges = true;
         m.box[0] = h.Lx;
         m.box[4] = h.Ly;
@@ -630,7 +639,7 @@ TrajectoryWriter::TrajectoryWriter(const std::string& path, const TrajectoryHead
     write_string_dataset(m.parameters, "version", COAGULUM_VERSION);
     if (!h.run_id.empty()) write_attr_str(m.parameters, "run_id", h.run_id);
     write_attr_i64(m.parameters, "format_version", kTrajectoryFormat);
-    write_attr_i64(m.parameters, "model_dimension", 2);
+    write_attr_i64(m.parameters, "model_dimension", h.dimension);
     const std::int64_t none[2] = {0, 0};
     write_array(m.parameters, "committed", H5T_STD_I64LE, H5T_NATIVE_INT64, {2}, none);
     m.committed = open_dataset(m.parameters, "committed");
@@ -679,7 +688,8 @@ std::unique_ptr<TrajectoryWriter> TrajectoryWriter::reopen(const std::string& pa
       Id box = open_group(all, "box");
       const auto b = read_attr_strs(box, "boundary");
       m->periodic = !b.empty() && b[0] == "periodic";
-      if (m->periodic && is_group(box, "edges")) {
+      m->periodic_z = b.size() > 2 && b[2] == "periodic";
+      if ((m->periodic || m->periodic_z) && is_group(box, "edges")) {
         // Format 2: the box with every frame; it is the same in each.
         m->edges = Series::open(box, "edges", H5T_NATIVE_DOUBLE);
         if (m->edges.inner != std::vector<hsize_t>{3, 3} || m->edges.length() == 0)
@@ -688,11 +698,19 @@ std::unique_ptr<TrajectoryWriter> TrajectoryWriter::reopen(const std::string& pa
         std::copy(e.begin(), e.end(), m->box);
         m->has_edges = true;
         m->Lx = m->box[0];
+        m->Lz = m->box[8];
       } else if (m->periodic) {
         m->Lx = read_array<double>(box, "edges", H5T_NATIVE_DOUBLE).at(0);
       }
     }
     m->parameters = open_group(m->file, "parameters");
+    if (H5Aexists(m->parameters, "model_dimension") > 0)
+      m->dim = static_cast<int>(
+          read_attr_scalar<std::int64_t>(m->parameters, "model_dimension", H5T_NATIVE_INT64));
+    if (m->dim != 2 && !(m->dim == 3 && m->components == 3 && m->has_spin))
+      throw H5Failure(fmt::format(
+          "/parameters@model_dimension = {}: expected 2, or 3 with [T, N, 3] vectors and spins",
+          m->dim));
     std::int64_t have_s = 0, have_f = 0;
     if (exists(m->parameters, "committed")) {
       const auto v = read_array<std::int64_t>(m->parameters, "committed", H5T_NATIVE_INT64);
@@ -751,31 +769,43 @@ void TrajectoryWriter::append_frame(std::int64_t step, double t, const State& s,
     if (s.size() != m.n || labels.size() != m.n)
       throw H5Failure(fmt::format("a frame of {} particles (labels {}) in a trajectory of {}",
                                   s.size(), labels.size(), m.n));
+    if (s.dim != m.dim)
+      throw H5Failure(
+          fmt::format("a frame of a {}D state in a trajectory of a {}D model", s.dim, m.dim));
     const hsize_t k = pending_frames_;
     const std::size_t c = static_cast<std::size_t>(m.components);
+    const bool three = m.dim == 3;
+    // A periodic coordinate taken into [0, L).
+    auto wrap = [](double x, double L) {
+      x -= L * std::floor(x / L);
+      if (x >= L) x -= L;  // rounding of a tiny negative x
+      if (x < 0) x = 0;
+      return x;
+    };
     // z components (format 2): 0 for the positions and velocities of a 2D
     // run, whose spins are about z.
     m.buf.assign(c * m.n, 0.0);
     for (std::size_t i = 0; i < m.n; ++i) {
-      double x = s.x[static_cast<Eigen::Index>(i)];
-      if (m.periodic) {
-        x -= m.Lx * std::floor(x / m.Lx);
-        if (x >= m.Lx) x -= m.Lx;  // rounding of a tiny negative x
-        if (x < 0) x = 0;
-      }
-      m.buf[c * i] = x;
-      m.buf[c * i + 1] = s.y[static_cast<Eigen::Index>(i)];
+      const auto j = static_cast<Eigen::Index>(i);
+      const double x = s.x[j];
+      m.buf[c * i] = m.periodic ? wrap(x, m.Lx) : x;
+      m.buf[c * i + 1] = s.y[j];
+      if (three) m.buf[c * i + 2] = m.periodic_z ? wrap(s.z[j], m.Lz) : s.z[j];
     }
     m.position.append(k, step, t, m.buf.data());
     for (std::size_t i = 0; i < m.n; ++i) {
-      m.buf[c * i] = s.vx[static_cast<Eigen::Index>(i)];
-      m.buf[c * i + 1] = s.vy[static_cast<Eigen::Index>(i)];
+      const auto j = static_cast<Eigen::Index>(i);
+      m.buf[c * i] = s.vx[j];
+      m.buf[c * i + 1] = s.vy[j];
+      if (three) m.buf[c * i + 2] = s.vz[j];
     }
     m.velocity.append(k, step, t, m.buf.data());
     if (m.has_spin) {
       for (std::size_t i = 0; i < m.n; ++i) {
-        m.buf[c * i] = m.buf[c * i + 1] = 0;
-        m.buf[c * i + 2] = s.omega[static_cast<Eigen::Index>(i)];
+        const auto j = static_cast<Eigen::Index>(i);
+        m.buf[c * i] = three ? s.omega_x[j] : 0.0;
+        m.buf[c * i + 1] = three ? s.omega_y[j] : 0.0;
+        m.buf[c * i + 2] = s.omega[j];
       }
       m.spin.append(k, step, t, m.buf.data());
     }
@@ -868,6 +898,7 @@ TrajectoryReader::TrajectoryReader(const std::string& path)
       Id box = open_group(all, "box");
       const auto b = read_attr_strs(box, "boundary");
       periodic_x_ = !b.empty() && b[0] == "periodic";
+      periodic_z_ = b.size() > 2 && b[2] == "periodic";
       if (exists(box, "edges") && is_group(box, "edges")) {
         // Format 2: box vectors with every frame (the same in each here).
         Series edges = Series::open(box, "edges", H5T_NATIVE_DOUBLE);
@@ -918,6 +949,10 @@ TrajectoryReader::TrajectoryReader(const std::string& path)
         model_dimension_ = static_cast<int>(
             read_attr_scalar<std::int64_t>(p, "model_dimension", H5T_NATIVE_INT64));
     }
+    if (model_dimension_ != 2 && !(model_dimension_ == 3 && m.components == 3 && has_spins_))
+      throw H5Failure(fmt::format(
+          "/parameters@model_dimension = {}: expected 2, or 3 with [T, N, 3] vectors and spins",
+          model_dimension_));
   } catch (const H5Failure& e) {
     throw Error(fmt::format("{}: {}", path, e.what()));
   }
@@ -995,41 +1030,79 @@ void check_frame(const std::string& path, std::size_t k, std::size_t frames) {
 }
 }  // namespace
 
+namespace {
+// The components of a sample of stored vectors ([N, c]): component a into
+// out[a] for each non-null out[a] (zeros for a component the file lacks).
+void unpack(const std::vector<double>& v, std::size_t n, std::size_t c,
+            const std::array<Eigen::ArrayXd*, 3>& out) {
+  const auto m = static_cast<Eigen::Index>(n);
+  for (std::size_t a = 0; a < 3; ++a) {
+    if (!out[a]) continue;
+    Eigen::ArrayXd& o = *out[a];
+    o.setZero(m);
+    if (a >= c) continue;
+    for (std::size_t i = 0; i < n; ++i) o[static_cast<Eigen::Index>(i)] = v[c * i + a];
+  }
+}
+}  // namespace
+
 void TrajectoryReader::positions(std::size_t k, Eigen::ArrayXd& x, Eigen::ArrayXd& y) const {
   check_frame(path_, k, frames_);
   const auto v =
       reading(path_, [&] { return impl_->position.read_sample<double>(k, H5T_NATIVE_DOUBLE); });
-  const auto n = static_cast<Eigen::Index>(particles_);
-  const auto c = static_cast<Eigen::Index>(impl_->components);
-  x.resize(n);
-  y.resize(n);
-  for (Eigen::Index i = 0; i < n; ++i) {
-    x[i] = v[static_cast<std::size_t>(c * i)];
-    y[i] = v[static_cast<std::size_t>(c * i + 1)];
-  }
+  unpack(v, particles_, impl_->components, {&x, &y, nullptr});
+}
+void TrajectoryReader::positions(std::size_t k, Eigen::ArrayXd& x, Eigen::ArrayXd& y,
+                                 Eigen::ArrayXd& z) const {
+  check_frame(path_, k, frames_);
+  const auto v =
+      reading(path_, [&] { return impl_->position.read_sample<double>(k, H5T_NATIVE_DOUBLE); });
+  unpack(v, particles_, impl_->components, {&x, &y, &z});
 }
 void TrajectoryReader::velocities(std::size_t k, Eigen::ArrayXd& vx, Eigen::ArrayXd& vy) const {
   check_frame(path_, k, frames_);
   const auto v =
       reading(path_, [&] { return impl_->velocity.read_sample<double>(k, H5T_NATIVE_DOUBLE); });
-  const auto n = static_cast<Eigen::Index>(particles_);
-  const auto c = static_cast<Eigen::Index>(impl_->components);
-  vx.resize(n);
-  vy.resize(n);
-  for (Eigen::Index i = 0; i < n; ++i) {
-    vx[i] = v[static_cast<std::size_t>(c * i)];
-    vy[i] = v[static_cast<std::size_t>(c * i + 1)];
-  }
+  unpack(v, particles_, impl_->components, {&vx, &vy, nullptr});
+}
+void TrajectoryReader::velocities(std::size_t k, Eigen::ArrayXd& vx, Eigen::ArrayXd& vy,
+                                  Eigen::ArrayXd& vz) const {
+  check_frame(path_, k, frames_);
+  const auto v =
+      reading(path_, [&] { return impl_->velocity.read_sample<double>(k, H5T_NATIVE_DOUBLE); });
+  unpack(v, particles_, impl_->components, {&vx, &vy, &vz});
 }
 void TrajectoryReader::spins(std::size_t k, Eigen::ArrayXd& omega) const {
+  Eigen::ArrayXd wx, wy;
+  spins(k, wx, wy, omega);
+}
+void TrajectoryReader::spins(std::size_t k, Eigen::ArrayXd& omega_x, Eigen::ArrayXd& omega_y,
+                             Eigen::ArrayXd& omega) const {
   check_frame(path_, k, frames_);
   if (!has_spins_)
     throw Error(fmt::format("{}: holds no angular velocities (a file of format 1)", path_));
   const auto v =
       reading(path_, [&] { return impl_->spin.read_sample<double>(k, H5T_NATIVE_DOUBLE); });
-  const auto n = static_cast<Eigen::Index>(particles_);
-  omega.resize(n);
-  for (Eigen::Index i = 0; i < n; ++i) omega[i] = v[static_cast<std::size_t>(3 * i + 2)];
+  unpack(v, particles_, 3, {&omega_x, &omega_y, &omega});
+}
+State TrajectoryReader::state(std::size_t k) const {
+  check_frame(path_, k, frames_);
+  State s;
+  s.resize(particles_, model_dimension_);
+  if (three_d()) {
+    positions(k, s.x, s.y, s.z);
+    velocities(k, s.vx, s.vy, s.vz);
+    if (has_spins_) spins(k, s.omega_x, s.omega_y, s.omega);
+  } else {
+    positions(k, s.x, s.y);
+    velocities(k, s.vx, s.vy);
+    if (has_spins_) spins(k, s.omega);
+  }
+  s.t = reading(path_, [&] {
+    const auto v = impl_->position.read_1d<double>(impl_->position.time, H5T_NATIVE_DOUBLE, k + 1);
+    return v.at(k);
+  });
+  return s;
 }
 std::vector<int> TrajectoryReader::aggregates(std::size_t k) const {
   check_frame(path_, k, frames_);
@@ -1081,6 +1154,11 @@ std::uint64_t checkpoint_digest(const Checkpoint& c) {
   d.value(c.state.t);
   for (const Eigen::ArrayXd* a : {&c.state.x, &c.state.y, &c.state.vx, &c.state.vy, &c.state.omega})
     d.doubles(a->data(), static_cast<std::size_t>(a->size()));
+  if (c.state.three_d()) {  // format 3; a 2D checkpoint's digest is that of format 2
+    d.value<std::int64_t>(3);
+    for (const Eigen::ArrayXd* a : {&c.state.z, &c.state.vz, &c.state.omega_x, &c.state.omega_y})
+      d.doubles(a->data(), static_cast<std::size_t>(a->size()));
+  }
   d.value<std::uint64_t>(c.contacts.size());
   for (const Contact& k : c.contacts) {
     d.value<std::uint32_t>(k.i);
@@ -1108,8 +1186,11 @@ std::vector<char> checkpoint_image(const std::string& name, const Checkpoint& c)
   check_ok(H5Pset_fapl_core(fapl, 1 << 20, false), what);
   Id f = make(H5Fcreate(name.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl),
               "cannot create the checkpoint in memory");
+  // Format 2 for a 2D state (as before 3D existed), 3 for a 3D one.
+  const bool three = c.state.three_d();
   write_attr_str(f, "format", "coagulum checkpoint");
-  write_attr_i64(f, "format_version", 2);
+  write_attr_i64(f, "format_version", three ? 3 : 2);
+  if (three) write_attr_i64(f, "dimension", 3);
   write_attr_str(f, "version", COAGULUM_VERSION);
   write_attr_str(f, "integrator", c.integrator_kind);
   if (!c.run_id.empty()) write_attr_str(f, "run_id", c.run_id);
@@ -1130,6 +1211,16 @@ std::vector<char> checkpoint_image(const std::string& name, const Checkpoint& c)
   write_array(st, "vx", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, {n}, c.state.vx.data(), true);
   write_array(st, "vy", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, {n}, c.state.vy.data(), true);
   write_array(st, "omega", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, {n}, c.state.omega.data(), true);
+  if (three) {
+    const Eigen::ArrayXd* a3[] = {&c.state.z, &c.state.vz, &c.state.omega_x, &c.state.omega_y};
+    const char* names[] = {"z", "vz", "omega_x", "omega_y"};
+    for (int k = 0; k < 4; ++k) {
+      if (static_cast<hsize_t>(a3[k]->size()) != n)
+        throw H5Failure(
+            fmt::format("state/{}: {} values for {} particles", names[k], a3[k]->size(), n));
+      write_array(st, names[k], H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, {n}, a3[k]->data(), true);
+    }
+  }
 
   Id ct = create_group(f, "contacts");
   const hsize_t nc = c.contacts.size();
@@ -1229,9 +1320,13 @@ Checkpoint read_checkpoint(const std::string& path) {
     if (H5Aexists(f, "format") <= 0 || read_attr_strs(f, "format").at(0) != "coagulum checkpoint")
       throw H5Failure("not a coagulum checkpoint");
     const auto fv = read_attr_scalar<std::int64_t>(f, "format_version", H5T_NATIVE_INT64);
-    if (fv != 1 && fv != 2)
+    if (fv != 1 && fv != 2 && fv != 3)
       throw H5Failure(fmt::format("checkpoint format {} is not known here", fv));
     known = true;
+    const std::int64_t dim =
+        fv >= 3 ? read_attr_scalar<std::int64_t>(f, "dimension", H5T_NATIVE_INT64) : 2;
+    if (dim != 2 && dim != 3) throw H5Failure(fmt::format("a state of dimension {} (2 or 3)", dim));
+    c.state.dim = static_cast<int>(dim);
     c.integrator_kind = read_attr_strs(f, "integrator").at(0);
     if (H5Aexists(f, "run_id") > 0) c.run_id = read_attr_strs(f, "run_id").at(0);
     c.threads = static_cast<int>(read_attr_scalar<std::int64_t>(f, "threads", H5T_NATIVE_INT64));
@@ -1256,6 +1351,15 @@ Checkpoint read_checkpoint(const std::string& path) {
     if (c.state.y.size() != n || c.state.vx.size() != n || c.state.vy.size() != n ||
         c.state.omega.size() != n)
       throw H5Failure("the state arrays differ in length");
+    if (dim == 3) {
+      c.state.z = arr("state/z");
+      c.state.vz = arr("state/vz");
+      c.state.omega_x = arr("state/omega_x");
+      c.state.omega_y = arr("state/omega_y");
+      if (c.state.z.size() != n || c.state.vz.size() != n || c.state.omega_x.size() != n ||
+          c.state.omega_y.size() != n)
+        throw H5Failure("the state arrays differ in length");
+    }
 
     const auto pairs = read_array<std::uint32_t>(f, "contacts/pairs", H5T_NATIVE_UINT32);
     const auto offsets = read_array<std::uint64_t>(f, "contacts/offset", H5T_NATIVE_UINT64);

@@ -8,12 +8,15 @@
 //     creator                  attrs name = "coagulum", version
 //     modules/units            attrs version = [1, 0], system = "SI" (every value in SI units)
 //   /particles/all/box         attrs dimension = 3, boundary = [periodic|none, none, none]
+//                              (2D), [periodic|none, none, periodic|none] (3D)
 //     edges                    step, time, value float64 [T, 3, 3]: the box vectors as rows,
-//                              diag(L, L/2, 2 R_p) in a 2D shear cell (absent in free space)
+//                              diag(L, L/2, 2 R_p) in a 2D shear cell, diag(L, H, W) in a
+//                              3D one (absent in free space)
 //   /particles/all/position    step int64 [T], time float64 [T], value float64 [T, N, 3]
-//                              (x wrapped into [0, L) when x is periodic; z = 0 in 2D)
+//                              (x, and z in 3D, wrapped into [0, L) when periodic; z = 0 in 2D)
 //   /particles/all/velocity    step, time, value float64 [T, N, 3] (v_z = 0 in 2D)
-//   /particles/all/angular_velocity  step, time, value float64 [T, N, 3] (in 2D (0, 0, omega))
+//   /particles/all/angular_velocity  step, time, value float64 [T, N, 3]
+//                              ((omega_x, omega_y, omega) in 3D, (0, 0, omega) in 2D)
 //   /particles/all/aggregate   step, time, value int32 [T, N] (component id per particle)
 //   /observables/{n_p, n_p2, n_aggregates, largest_aggregate}
 //                              step, time, value int64 [T]
@@ -22,12 +25,12 @@
 //                              particle frames are complete on disk (files of
 //                              earlier versions: attrs samples, frames);
 //                              attrs run_id (string): the run that wrote the file,
-//                              format_version = 2, model_dimension = 2
+//                              format_version = 2, model_dimension = 2 or 3
 //
 // Format 1 (files without /parameters@format_version) stored 2-component
 // vectors ([T, N, 2]), a 2-dimensional box with a fixed edges dataset [L, L/2]
 // and no angular velocities. Both formats read; a reopened file is continued
-// in its own format.
+// in its own format (and its own model dimension).
 //
 // Every series is an extensible chunked dataset, appended sample by sample; the
 // file is flushed after each sample and only then are the counts in
@@ -35,6 +38,11 @@
 // back up to its last complete sample (the reader takes the smaller of the
 // counts and the dataset extents). The file is written in SWMR mode: readers
 // may open it while it is written (TrajectoryReader does so always).
+//
+// The checkpoint of a 2D run is of checkpoint format 2 (state/x, y, vx, vy,
+// omega); that of a 3D run of format 3, which adds the attribute dimension = 3
+// and state/z, vz, omega_x, omega_y (a program that knows only format 2
+// refuses it rather than dropping the third dimension).
 #include <Eigen/Core>
 #include <cstdint>
 #include <memory>
@@ -49,11 +57,15 @@ namespace coagulum {
 
 struct TrajectoryHeader {
   std::size_t particles = 0;
+  // The model's dimension: 2 (discs in the plane z = 0) or 3 (spheres); the
+  // states appended must have it.
+  int dimension = 2;
   bool periodic_x = false;  // shear cell: periodic in x, walls in y
-  double Lx = 0, Ly = 0;    // box edges, written when periodic_x
-  // The box's z edge, written when periodic_x: in a 2D run 2 R_p, the
-  // thickness of the slab that the discs (as spheres of radius R_p about z = 0)
-  // fill; not a period (z is not periodic).
+  bool periodic_z = false;  // 3D shear cell: periodic in z too
+  double Lx = 0, Ly = 0;    // box edges, written when periodic_x or periodic_z
+  // The box's z edge, written with the others: in a 2D run 2 R_p, the
+  // thickness of the slab that the discs (as spheres of radius R_p about
+  // z = 0) fill, not a period; in 3D the period W of a periodic z.
   double Lz = 0;
   std::string scenario_yaml;
   std::string author = "unknown";
@@ -76,7 +88,8 @@ class TrajectoryWriter {
   TrajectoryWriter(const TrajectoryWriter&) = delete;
   TrajectoryWriter& operator=(const TrajectoryWriter&) = delete;
 
-  // One particle frame: positions, velocities, component ids (labels.size() == N).
+  // One particle frame: positions, velocities, spins, component ids
+  // (labels.size() == N); the state's dimension must be the file's.
   void append_frame(std::int64_t step, double t, const State& s, const std::vector<int>& labels);
   // One sample of the observables.
   void append_observables(std::int64_t step, double t, const ClusterStats& c);
@@ -115,12 +128,16 @@ class TrajectoryReader {
   int format_version() const { return format_version_; }
   // The model's dimension (/parameters@model_dimension; 2 in files of format 1).
   int model_dimension() const { return model_dimension_; }
+  bool three_d() const { return model_dimension_ == 3; }
   std::size_t frames() const { return frames_; }    // particle frames readable
   std::size_t samples() const { return samples_; }  // observable samples readable
   bool periodic_x() const { return periodic_x_; }
+  bool periodic_z() const { return periodic_z_; }  // 3D shear cell
+  // The box's edges (0 where the file has none): in 2D L, L/2 and the slab
+  // 2 R_p (Lz is 0 in files of format 1), in 3D L, H and W.
   double Lx() const { return Lx_; }
   double Ly() const { return Ly_; }
-  double Lz() const { return Lz_; }  // 0 in files of format 1
+  double Lz() const { return Lz_; }
   std::string scenario_yaml() const;
   std::string version() const;
   std::string creator_version() const;
@@ -130,10 +147,20 @@ class TrajectoryReader {
   std::vector<double> frame_times() const;
   void positions(std::size_t frame, Eigen::ArrayXd& x, Eigen::ArrayXd& y) const;
   void velocities(std::size_t frame, Eigen::ArrayXd& vx, Eigen::ArrayXd& vy) const;
+  // With the z components: real in 3D, 0 in a 2D file (also of format 1).
+  void positions(std::size_t frame, Eigen::ArrayXd& x, Eigen::ArrayXd& y, Eigen::ArrayXd& z) const;
+  void velocities(std::size_t frame, Eigen::ArrayXd& vx, Eigen::ArrayXd& vy,
+                  Eigen::ArrayXd& vz) const;
   // Whether the frames hold angular velocities (files of format 1 do not).
   bool has_spins() const { return has_spins_; }
   // The spins of a frame: the z component of each angular velocity (2D).
   void spins(std::size_t frame, Eigen::ArrayXd& omega) const;
+  // Every component of the angular velocities (omega_x, omega_y 0 in 2D).
+  void spins(std::size_t frame, Eigen::ArrayXd& omega_x, Eigen::ArrayXd& omega_y,
+             Eigen::ArrayXd& omega) const;
+  // A frame as a state of the file's dimension: positions (as stored:
+  // wrapped), velocities, spins (0 where the file has none) and the frame's time.
+  State state(std::size_t frame) const;
   std::vector<int> aggregates(std::size_t frame) const;
 
   std::vector<std::int64_t> observable_steps() const;
@@ -147,7 +174,7 @@ class TrajectoryReader {
   std::unique_ptr<Impl> impl_;
   std::size_t particles_ = 0, frames_ = 0, samples_ = 0;
   int format_version_ = 1, model_dimension_ = 2;
-  bool periodic_x_ = false, has_spins_ = false;
+  bool periodic_x_ = false, periodic_z_ = false, has_spins_ = false;
   double Lx_ = 0, Ly_ = 0, Lz_ = 0;
 };
 
@@ -162,7 +189,7 @@ struct Checkpoint {
   std::uint64_t steps = 0;  // accepted integrator steps
   std::uint64_t rhs_evaluations = 0;
   double wall_s = 0;  // wall time spent so far
-  State state;        // positions unwrapped
+  State state;        // positions unwrapped; 2D or 3D (state.dim)
   std::vector<Contact> contacts;
   std::vector<double> history;
   std::vector<double> integrator_state;

@@ -4,6 +4,9 @@ h5py's reading of the same file and against the run's scenario.
 
     open_trajectory.py TRAJECTORY.h5 ATOMS FRAMES
 
+A 2D run (/parameters@model_dimension = 2) has z = 0 and the box
+[L, L/2, 2 R_p]; a 3D run (shear_cell_3d) real z and the box [L, H, W].
+
 MDAnalysis reads the file as it is, with convert_units=False: the values are
 in SI units (metres, m/s, seconds), and MDAnalysis 2.4 knows no length unit
 "m" to convert from, so what it reports as Angstrom is metres here (a user
@@ -46,9 +49,14 @@ with h5py.File(path, "r") as f:
 
 L = float(scenario["domain"]["L"])
 R_p = float(scenario["material"]["R_p"])
-# The shear cell: L x L/2 in the plane, and 2 R_p in z for a 2D run (the
-# slab that the discs, as spheres about z = 0, fill).
-box = [L, L / 2, 2 * R_p, 90, 90, 90]
+if dimension == 3:
+    # The 3D shear cell: L x H x W, periodic in x and z.
+    box = [L, float(scenario["domain"]["H"]), float(scenario["domain"]["W"]), 90, 90, 90]
+else:
+    # The shear cell: L x L/2 in the plane, and 2 R_p in z for a 2D run (the
+    # slab that the discs, as spheres about z = 0, fill).
+    box = [L, L / 2, 2 * R_p, 90, 90, 90]
+check(dimension in (2, 3), f"model_dimension {dimension}")
 
 r = H5MDReader(path, convert_units=False)
 check(r.n_atoms == atoms, f"n_atoms {r.n_atoms}, expected {atoms}")
@@ -65,6 +73,13 @@ for k in sorted({0, frames // 2, frames - 1}):
     if dimension == 2:
         check((ts.positions[:, 2] == 0).all() and (ts.velocities[:, 2] == 0).all(),
               f"frame {k}: z components not 0 in a 2D run")
+    else:
+        # Real z, inside the periodic width [0, W).
+        z = ts.positions[:, 2].astype(np.float64)
+        check((z >= 0).all() and (z < box[2]).all(), f"frame {k}: z outside [0, W)")
+        check(z.max() - z.min() > 0.5 * box[2], f"frame {k}: z not spread over the cell")
+        if k > 0:
+            check((ts.velocities[:, 2] != 0).any(), f"frame {k}: every v_z is 0 in a 3D run")
     # In Angstrom, as MDAnalysis' other readers give them.
     angstrom = ts.positions.astype(np.float64) * 1e10
     check(np.allclose(angstrom, pos[k] * 1e10, rtol=1e-6, atol=0), f"frame {k}: Angstrom")
