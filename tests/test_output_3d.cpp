@@ -192,7 +192,7 @@ TEST_CASE("a 3D run's trajectory holds z - v_z and 3D spins - its last frame is 
   // The stored aggregates are the components of the 3D bond graph of the
   // stored positions (with the images across x and z).
   const double h_bond = std::get<double>(find_entry(run.summary, "h_bond")->value);
-  const BondGeometry g{kR, h_bond, true, kL, 3, true, kW};
+  const BondGeometry g{kR, h_bond, true, kL, 3, Box3{}.with_period(0, kL).with_period(2, kW)};
   std::size_t other_labels = 0;
   for (std::size_t k = 0; k < r.frames(); ++k) {
     std::vector<int> labels;
