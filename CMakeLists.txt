@@ -147,6 +147,8 @@ if(COAGULUM_TESTS)
   # The layers of docs/architecture.md: no include reaches a layer it is not built on.
   add_test(NAME layers COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/scripts/check_layers
     ${CMAKE_CURRENT_SOURCE_DIR})
+  # Every doctest case reaches CTest: no ',' or ';' in a case's name.
+  add_test(NAME test_names COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/scripts/check_test_names)
   add_test(NAME install_find_package
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/install/check_install.sh
       ${CMAKE_BINARY_DIR} ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_COMMAND} ${coagulum_plugin_cmake_args})

@@ -38,7 +38,7 @@ class Rolling final : public ContactTermFor<Rolling> {
     if constexpr (D == 2)
       store(rate, saturated ? 0.0 : k.vL);
     else
-      store(rate, saturated ? k.vL - (dot(xi, k.vL) / dot(xi, xi)) * xi : k.vL);
+      store(rate, (saturated ? k.vL - (dot(xi, k.vL) / dot(xi, xi)) * xi : k.vL) + turning(k, xi));
   }
   template <int D>
   void project_history_d(const ContactGeom&, const ContactConstants&, const Kinematics<D>& k,

@@ -19,10 +19,19 @@ class Sliding final : public ContactTermFor<Sliding> {
              const double* xi, ContactForce<D>& out) const {
     out.Ft += evaluate(g, c, k, xi).F;
   }
+  // The spring grows with the slip while it sticks, and turns with the
+  // normal (in 3D) either way.
   template <int D>
   void history_rate_d(const ContactGeom& g, const ContactConstants& c, const Kinematics<D>& k,
                       const double* xi, double* rate) const {
-    store(rate, evaluate(g, c, k, xi).slipping ? TVec<D>{} : k.vs);
+    const TVec<D> grow = evaluate(g, c, k, xi).slipping ? TVec<D>{} : k.vs;
+    if constexpr (D == 2) {
+      store(rate, grow);
+    } else {
+      TVec<D> v;
+      load(xi, v);
+      store(rate, grow + turning(k, v));
+    }
   }
   // Carry the spring into the tangent plane; then truncate it so that the
   // trial force sits on the Coulomb limit.

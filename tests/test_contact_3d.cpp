@@ -201,6 +201,11 @@ Expected expected(const Scene& scene, const Terms& T, const Body& bi, const Body
   const V3 dw = bi.w - bj.w;
   const V3 vL = -mat.R_star() * vcross(dw, n);
   const double wT = vdot(dw, n);
+  // The springs turn with the normal: dn/dt = (1 - n n)(v_j - v_i)/r, and a
+  // spring xi in the tangent plane gains -(xi . dn/dt) n (MODEL.md §8).
+  const V3 dv = bj.v - bi.v;
+  const V3 ndot = (1 / r) * (dv - vdot(dv, n) * n);
+  auto turn = [&](V3 xi) { return -vdot(xi, ndot) * n; };
   e.v_scale = vnorm(bi.v) + vnorm(bj.v) + l * (vnorm(bi.w) + vnorm(bj.w));
   // Normal: JKR plus eta_N v_n (eqs 18-19), eta_N = alpha_f sqrt(m* 4/3 E* a).
   double Fn = g.F_ne;
@@ -215,7 +220,7 @@ Expected expected(const Scene& scene, const Terms& T, const Body& bi, const Body
     const double tn = vnorm(trial);
     e.slip = tn > e.F_crit;
     Ft = e.slip ? (e.F_crit / tn) * trial : trial;
-    e.rate_sl = e.slip ? V3{} : vs;
+    e.rate_sl = (e.slip ? V3{} : vs) + turn(xi_sl);
     e.edge = e.edge || std::fabs(tn - e.F_crit) < 1e-9 * e.F_crit;
     e.F_scale += e.k_T * vnorm(xi_sl) + e.eta_T * vnorm(vs);
   }
@@ -228,7 +233,7 @@ Expected expected(const Scene& scene, const Terms& T, const Body& bi, const Body
     // Saturated and driven outward, the spring only turns on its circle:
     // v_L less its part along the spring.
     const bool sat = len >= e.xi_crit && vdot(xi_ro, vL) > 0;
-    e.rate_ro = sat ? vL - (vdot(xi_ro, vL) / vdot(xi_ro, xi_ro)) * xi_ro : vL;
+    e.rate_ro = (sat ? vL - (vdot(xi_ro, vL) / vdot(xi_ro, xi_ro)) * xi_ro : vL) + turn(xi_ro);
     e.edge = e.edge || std::fabs(len - e.xi_crit) < 1e-9 * e.xi_crit;
     e.M_scale += e.k_R * e.xi_crit;
   }
@@ -322,7 +327,7 @@ Moment pair_moment(V3 ri, V3 d, V3 O, V3 Fi, V3 Fj, V3 Mi, V3 Mj) {
 }  // namespace
 
 TEST_CASE(
-    "contact 3d: forces, couples and history rates of each contact term at random orientations; "
+    "contact 3d: forces - couples and history rates of each contact term at random orientations - "
     "third law and angular momentum") {
   for (const Terms& T : kSets) {
     CAPTURE(T.name);
@@ -393,7 +398,8 @@ TEST_CASE(
 }
 
 TEST_CASE(
-    "contact 3d: rigid rotation of a bonded pair, triangle and tetrahedron gives no slip, rolling "
+    "contact 3d: rigid rotation of a bonded pair - triangle and tetrahedron gives no slip - "
+    "rolling "
     "or twisting") {
   const ref::Material mat;
   const double R = mat.R;
@@ -508,7 +514,7 @@ TEST_CASE("contact 3d: steady sliding sits on the Coulomb limit mu_f |F_ne + 2 F
   }
 }
 
-TEST_CASE("contact 3d: the caps of sliding, rolling and twisting against strong springs") {
+TEST_CASE("contact 3d: the caps of sliding - rolling and twisting against strong springs") {
   const Terms& T = kSets[4];
   auto scene = scene3(T.yaml);
   Rng rng(11);
@@ -694,9 +700,9 @@ TEST_CASE(
 }
 
 TEST_CASE(
-    "contact 3d: under adams, a bonded pair turning in the y-z plane evolves as the same pair in a "
-    "generic orientation" *
-    doctest::skip()) {
+    "contact 3d: under adams - a bonded pair turning in the y-z plane evolves as the same pair in "
+    "a "
+    "generic orientation") {
   // Rotation invariance with the adaptive integrator, which integrates the
   // springs as state and takes end_step's projection only when end_step
   // reports it. A bonded pair spinning about x with its springs along z: every
@@ -707,9 +713,8 @@ TEST_CASE(
   // change of a spring reported: |d| agrees to 6e-15 m, the springs to 3e-6,
   // the spins to 3e-6 of the spin; with the y-z pair's changes unreported,
   // |d| is off by 5e-13 m, the sliding spring by 1.5e-3, the rolling one by
-  // 1.6e-5. Skipped by default: while the solver restarts after every turn
-  // of a spring (the case below) the turned run takes ~1e5 steps, seconds;
-  // run it with --no-skip.
+  // 1.6e-5. (While the springs turned only by end_step's carry, the solver
+  // restarted after every turn and the turned run took ~1e5 steps.)
   const ref::Material mat;
   constexpr double kSpin = 5e7;  // rad/s: 0.03 rad in 0.6 ns
   const std::string terms = kNd + kSl + kRo;
@@ -774,17 +779,14 @@ TEST_CASE(
 }
 
 TEST_CASE(
-    "contact 3d: under adams, a turning bonded pair in 3D takes about the steps of the same pair "
-    "in "
-    "2D" *
-    doctest::may_fail()) {
+    "contact 3d: under adams - a turning bonded pair in 3D takes about the steps of the same pair "
+    "in 2D") {
   // The same planar motion (a bonded pair spinning rigidly about z, springs
-  // loaded along t) in the 2D and in the 3D scene, 10 ps under adams. In 2D
-  // end_step changes a spring only at a cap; in 3D it carries every spring
-  // into the new tangent plane after every step in which the pair turned,
-  // reports that as a discontinuity, and the solver restarts at order 1 with
-  // its smallest steps each time. The physics is the same: the step counts
-  // should be comparable.
+  // loaded along t) in the 2D and in the 3D scene, 10 ps under adams. In 3D
+  // the springs turn with the normal in their rates, so end_step's carry into
+  // the tangent plane corrects only the integrator's error and is no
+  // discontinuity: the solver must not restart after every step (it did
+  // while the carry was the only turning, 85407 steps against 8).
   const ref::Material mat;
   const std::string terms = kNd + kSl + kRo, adams = "integrator: { kind: adams }\n";
   const double R = mat.R, w = 5e7;
@@ -826,7 +828,7 @@ TEST_CASE(
 }
 
 TEST_CASE(
-    "contact 3d: a pair in the z = 0 plane spinning about z gives the 2D scene's forces, torques "
+    "contact 3d: a pair in the z = 0 plane spinning about z gives the 2D scene's forces - torques "
     "and history rates") {
   const Terms T{"nd+sliding+rolling", kNd + kSl + kRo, true, 0, 3, -1, 6};
   auto s3 = scene3(T.yaml);
@@ -894,9 +896,10 @@ TEST_CASE(
       // Nothing out of the plane, exactly.
       off_plane += f3.fz[q] != 0 || f3.torque_x[q] != 0 || f3.torque_y[q] != 0;
     }
-    // The 3D rates are the 2D scalars along t.
-    worst_rate = std::max({worst_rate, vnorm(load3(r3, o3) - r2[o2] * t) / vs,
-                           vnorm(load3(r3, o3 + 3) - r2[o2 + 1] * t) / vs});
+    // The 3D rates along t are the 2D scalars; their normal part only turns
+    // the springs with the normal (in 2D the component along t turns with t).
+    worst_rate = std::max({worst_rate, std::fabs(vdot(load3(r3, o3), t) - r2[o2]) / vs,
+                           std::fabs(vdot(load3(r3, o3 + 3), t) - r2[o2 + 1]) / vs});
     // end_step's projection onto the limits, in both.
     s2->end_step();
     s3->end_step();
@@ -917,7 +920,7 @@ TEST_CASE(
 }
 
 TEST_CASE(
-    "contact 3d: the twist couple is k_Q Omega_T t, k_Q = (1/2) (8 G* a) a^2, up to its cap") {
+    "contact 3d: the twist couple is k_Q Omega_T t - k_Q = (1/2) (8 G* a) a^2 - up to its cap") {
   const ref::Material mat;
   for (const Terms* T : {&kSets[3], &kSets[4]}) {
     CAPTURE(T->name);
@@ -1155,7 +1158,7 @@ BalanceResult balance(const Scene& full, Scene& probe) {
 }  // namespace
 
 TEST_CASE(
-    "contact 3d: in a sheared cell with walls and every plug-in, the total force is drag plus "
+    "contact 3d: in a sheared cell with walls and every plug-in - the total force is drag plus "
     "walls and the pair forces carry no angular momentum") {
   const Scenario sc =
       parse_scenario(cell_scenario(kPairAll + "  hydration_wall:     { F0: 2e8, delta0: 3e-10 }\n"

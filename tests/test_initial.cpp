@@ -95,7 +95,7 @@ void write_csv(const std::string& path, const State& s, bool velocities) {
 
 }  // namespace
 
-TEST_CASE("initial: without the section, or with kind random, the placement is the domain's") {
+TEST_CASE("initial: without the section - or with kind random - the placement is the domain's") {
   const Scenario sc = parse_scenario(cell(""), "<a>");
   const auto a = Scene::build(compose(sc), true);
   for (const std::string& text : {cell(""), cell("initial: { kind: random }")}) {
@@ -143,7 +143,7 @@ TEST_CASE("initial: seed shapes have their bonds at the bond distance and no pai
   CHECK(bonds == 6);
 }
 
-TEST_CASE("initial: seeded start - the aggregates asked for, bonded at the primary minimum") {
+TEST_CASE("initial: seeded start - the aggregates asked for - bonded at the primary minimum") {
   const std::string text =
       cell("initial: { kind: seeded, doublets: 6, triplets: 4, clusters: 2, cluster_size: 5 }");
   const auto scene = start(text);
@@ -200,7 +200,7 @@ TEST_CASE("initial: seeded start - the aggregates asked for, bonded at the prima
   CHECK(!(other->state.x == s.x).all());
 }
 
-TEST_CASE("initial: chains of seeds are rows; a seeded run continues from its bonds") {
+TEST_CASE("initial: chains of seeds are rows - a seeded run continues from its bonds") {
   const auto scene = start(cell("initial: { kind: seeded, triplets: 3, shape: chain }"));
   CHECK(scene->contacts().size() == 3 * 2);
 }
@@ -229,7 +229,7 @@ TEST_CASE("initial: seeds that cannot be placed are an error saying how many wer
   CHECK(contains(crowded, "60 of them given beforehand"));
 }
 
-TEST_CASE("initial: a CSV start, with and without velocities") {
+TEST_CASE("initial: a CSV start - with and without velocities") {
   test::TempDir dir;
   const auto placed = start(cell(""));
   State s = placed->state;

@@ -99,7 +99,7 @@ double slab_deviation(const std::vector<Vec3>& p, int axis, double a, double b, 
 
 }  // namespace
 
-TEST_CASE("pack_spheres: 10^4 spheres at phi = 0.5 in a shear cell, walls in y") {
+TEST_CASE("pack_spheres: 10^4 spheres at phi = 0.5 in a shear cell - walls in y") {
   const std::size_t n = 10000;
   const double L = side_for(n, 0.5);
   const Box3 box = Box3().with_period(0, L).with_walls(1, 0, L).with_period(2, L);
@@ -123,7 +123,7 @@ TEST_CASE("pack_spheres: 10^4 spheres at phi = 0.5 in a periodic box") {
   for (int k = 0; k < 3; ++k) CHECK(slab_deviation(p, k, 0, L, 10) < 5);
 }
 
-TEST_CASE("pack_spheres: the same seed gives the same centres, another seed others") {
+TEST_CASE("pack_spheres: the same seed gives the same centres - another seed others") {
   const std::size_t n = 3000;
   const double L = side_for(n, 0.5);
   const Box3 box = Box3().with_period(0, L).with_walls(1, 0, L).with_period(2, L);

@@ -141,6 +141,7 @@ struct Kinematics<3> {
   Vec3 vL;        // -R* (Omega_i - Omega_j) x n, the rolling velocity
   double wT = 0;  // (Omega_i - Omega_j) . n, the twisting rate
   Vec3 n;         // the unit normal from i to j
+  Vec3 ndot;      // dn/dt, the rate at which the normal turns
 };
 using PairKinematics = Kinematics<2>;
 
@@ -148,13 +149,19 @@ using PairKinematics = Kinematics<2>;
 inline double n_cross(const Kinematics<2>&, double v) { return v; }
 inline Vec3 n_cross(const Kinematics<3>& k, const Vec3& v) { return cross(k.n, v); }
 // A spring carried into the current tangent plane with its length kept (the
-// contact normal turns between steps, §8); in 2D it is there already.
+// contact normal turns between steps, §8; turning() keeps it there to the
+// integrator's accuracy); in 2D it is there already.
 inline double in_tangent_plane(const Kinematics<2>&, double v) { return v; }
 inline Vec3 in_tangent_plane(const Kinematics<3>& k, const Vec3& v) {
   const Vec3 p = v - dot(v, k.n) * k.n;
   const double lp = norm(p), lv = norm(v);
   return lp > 0 ? (lv / lp) * p : Vec3{};
 }
+// The rate that turns a spring v in the tangent plane with the normal,
+// -(v . dn/dt) n, so that d(v . n)/dt = 0 (§8); none in 2D, where the spring
+// is a component along t and turns with it.
+inline double turning(const Kinematics<2>&, double) { return 0; }
+inline Vec3 turning(const Kinematics<3>& k, const Vec3& v) { return -dot(v, k.ndot) * k.n; }
 // History values of a tangent vector: one in 2D, three in 3D.
 inline void load(const double* h, double& v) { v = h[0]; }
 inline void load(const double* h, Vec3& v) { v = {h[0], h[1], h[2]}; }

@@ -380,7 +380,9 @@ RunResult run_in(const Scenario& sc, const RunOptions& opt) {
   if (n == 2) {
     double dx, dy;
     scene->separation(s, 0, 1, dx, dy);
-    b.add("final_gap", std::hypot(dx, dy) - 2 * sc.medium.R_p, "m", "surface gap of the pair");
+    const double r =
+        scene->dimension() == 3 ? std::sqrt(scene->distance2(s, 0, 1)) : std::hypot(dx, dy);
+    b.add("final_gap", r - 2 * sc.medium.R_p, "m", "surface gap of the pair");
     b.add("bonded", !series.empty() && series.back().s.n_p == 2, "-",
           "the pair ends bonded (captured)");
     b.add("E_kin", scene->kinetic_energy(s) / sc.medium.kT(), "kT");

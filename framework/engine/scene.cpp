@@ -229,6 +229,8 @@ Kinematics<3> kinematics3(const State& s, std::size_t i, std::size_t j, const Ve
   k.vs = rv - k.vn * n + lever * cross(wi + wj, n);
   k.vL = -R_star * cross(wi - wj, n);
   k.wT = dot(wi - wj, n);
+  // dn/dt = (1 - n n)(v_j - v_i) / r, r = 2 lever.
+  k.ndot = (-0.5 / lever) * (rv - dot(rv, n) * n);
   return k;
 }
 }  // namespace
@@ -531,11 +533,23 @@ bool Scene::end_step_d() {
         geom_cache_[k] = g;  // the pair loop at this state reuses it
         for (std::size_t t = 0; t < contact_terms_.size(); ++t) {
           double* hp = hp0 + history_offsets_[t];
-          const int m = contact_terms_[t]->history_size();
+          const int m = contact_terms_[t]->history_size(D);
           std::array<double, kMaxHistory> before;
           std::copy(hp, hp + m, before.begin());
           contact_terms_[t]->project_history(g, cc, kin, hp);
-          if (!std::equal(hp, hp + m, before.begin())) changed = true;
+          if constexpr (D == 2) {
+            if (!std::equal(hp, hp + m, before.begin())) changed = true;
+          } else {
+            // The carry into the tangent plane corrects the integrated
+            // turning by rounding and the integrator's error: a change only
+            // beyond 1e-6 of the spring (a cap, a release) is a discontinuity.
+            double scale = 0, jump = 0;
+            for (int q = 0; q < m; ++q) {
+              scale = std::max(scale, std::fabs(before[q]));
+              jump = std::max(jump, std::fabs(hp[q] - before[q]));
+            }
+            if (jump > 1e-6 * scale) changed = true;
+          }
         }
       }
       now[k] = c;

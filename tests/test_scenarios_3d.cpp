@@ -1,0 +1,54 @@
+// The 3D scenarios shipped in scenarios/: they load, compose, and place their
+// spheres (paper_3d: 10013 at phi = 0.40) with every surface gap at least
+// min_gap, checked here pair by pair on a brute-force sweep in x.
+#include <doctest/doctest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <utility>
+#include <vector>
+
+#include "tests/support.hpp"
+
+using namespace coagulum;
+
+namespace {
+
+void check_scenario(const std::string& rel, std::size_t n_expected) {
+  CAPTURE(rel);
+  const Scenario sc = load_scenario(test::source_path(rel));
+  auto scene = Scene::build(compose(sc), true);
+  const State& s = scene->state;
+  REQUIRE(s.three_d());
+  CHECK(s.size() == n_expected);
+  const double R = sc.medium.R_p, gap = sc.domain["min_gap"];
+  const Box3 box = scene->box3();
+  double least = INFINITY;
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    CHECK(s.y[i] >= R + gap * (1 - 1e-9));
+    CHECK(s.y[i] <= box.hi(1) - R - gap * (1 - 1e-9));
+  }
+  // Sorted by wrapped x (with images of the first 2R + gap past the period),
+  // each centre meets only those within 2R + gap further on.
+  const double reach = 2 * R + gap, L = box.period(0);
+  std::vector<std::pair<double, std::size_t>> by_x;
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    const double x = box.wrap(0, s.x[i]);
+    by_x.emplace_back(x, i);
+    if (x < reach) by_x.emplace_back(x + L, i);
+  }
+  std::sort(by_x.begin(), by_x.end());
+  for (std::size_t a = 0; a < by_x.size(); ++a)
+    for (std::size_t b = a + 1; b < by_x.size() && by_x[b].first - by_x[a].first < reach; ++b)
+      if (by_x[a].second != by_x[b].second)
+        least = std::min(least, std::sqrt(scene->distance2(s, by_x[a].second, by_x[b].second)));
+  MESSAGE(rel << ": " << s.size() << " spheres, least surface gap " << (least - 2 * R) << " m");
+  CHECK(least - 2 * R >= gap * (1 - 1e-9));
+}
+
+}  // namespace
+
+TEST_CASE("scenarios: quickstart_3d and paper_3d place their spheres at the least gap") {
+  check_scenario("scenarios/quickstart_3d.yaml", 440);
+  check_scenario("scenarios/paper_3d.yaml", 10013);
+}
