@@ -1,8 +1,10 @@
 # The 3D quick start: 440 spheres at phi = 0.30 in a 1.2 um x 0.8 um x 0.8 um
 # shear cell (periodic in x and z, walls at y = 0 and y = 0.8 um), sheared at
-# G = 6e5 s^-1 as the 2D quick start. All the paper's force plug-ins plus
-# twisting. Coagulates within 1.2e-5 s of simulated time (t_c = 3.3e-6 s),
-# about a minute on 2 cores; docs/results.md has its numbers.
+# G = 4.5e5 s^-1: a lag phase of about 1e-5 s, then growth, and n_p levels off
+# near 3.4e-5 s (t_c = 1.4e-5 s). All the paper's force plug-ins plus
+# twisting. Placed with min_gap 3 nm, beyond the double layer's barrier
+# (0.67 nm), so that no pair starts inside it. About a minute on 2 cores;
+# docs/results.md has its numbers.
 scenario: quickstart_3d
 seed: 11
 material: { R_p: 50e-9, rho_p: 1050, E: 40e6, nu: 0.2, gamma: 3e-3 }
@@ -20,4 +22,4 @@ interactions:
   stokes_drag:        {}
   fluid_torque:       {}
 integrator: { kind: verlet, dt: 1e-10 }
-run:        { t_end: 5e-5, sample_dt: 2e-7 }
+run:        { t_end: 4e-5, sample_dt: 2e-7 }
