@@ -11,6 +11,7 @@
 #include <memory>
 #include <string>
 
+#include "framework/analysis/analysis.hpp"
 #include "framework/api/domain.hpp"
 #include "tests/support.hpp"
 
@@ -96,6 +97,10 @@ TEST_CASE("lees_edwards_3d: a bonded pair across the moving face evolves as one 
     va->advance_to(*across, t);
     REQUIRE(inside->contacts().size() == 1);
     REQUIRE(across->contacts().size() == 1);
+    // The aggregate search sees the bond across the face at the offset of now.
+    const BondGeometry bonds{R, across->profile().h_x(), true, L, 3, across->box3_at(t)};
+    const State& sa = across->state;
+    REQUIRE(find_aggregates(sa.x, sa.y, sa.z, bonds).n_p == 2);
     const Box3::Vec di = separation(*inside), da = separation(*across);
     for (int k = 0; k < 3; ++k) worst_d = std::max(worst_d, std::fabs(di[k] - da[k]));
     const State &a = inside->state, &b = across->state;

@@ -48,10 +48,13 @@ BondGraph bond_graph(const std::array<const double*, D>& p, std::size_t n, const
   guard.where = "find_aggregates";
   grid.bin(box, p, n, r_c, 2.0 * static_cast<double>(n) + 16, guard);
   bg.order = grid.order();
-  // The coordinates in cell order, taken into the periods.
+  // The coordinates in cell order, taken into the periods (a sheared box's
+  // gradient axis first, moving the point along the flow by the offset).
   std::vector<typename Box<D>::Vec> sp(n);
-  for (std::size_t v = 0; v < n; ++v)
-    for (int a = 0; a < D; ++a) sp[v][a] = box.wrap(a, p[a][bg.order[v]]);
+  for (std::size_t v = 0; v < n; ++v) {
+    for (int a = 0; a < D; ++a) sp[v][a] = p[a][bg.order[v]];
+    box.wrap(sp[v]);
+  }
 
   bg.edges.reserve(4 * n);
   grid.for_each_candidate([&](std::size_t v, std::size_t u) {

@@ -103,7 +103,9 @@ Summary analyze_trajectory(const std::string& path, std::optional<double> h_bond
   for (std::size_t k = 0; k < in.frames(); ++k) {
     if (in.three_d()) {  // the aggregates of spheres, with z
       in.positions(k, x, y, z);
-      series.push_back({times[k], find_aggregates(x, y, z, a.bonds)});
+      BondGeometry bonds = a.bonds;  // Lees-Edwards images at the frame's offset
+      bonds.box3 = scene->box3_at(times[k]);
+      series.push_back({times[k], find_aggregates(x, y, z, bonds)});
     } else {
       in.positions(k, x, y);
       series.push_back({times[k], find_aggregates(x, y, a.bonds)});
