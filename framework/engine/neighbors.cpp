@@ -9,8 +9,9 @@ namespace coagulum {
 
 template <int D>
 void NeighborList<D>::configure(double r_cut, double skin, const Box<D>& box, double G,
-                                double r_near) {
+                                double r_near, double u0) {
   G_ = G;
+  u0_ = u0;
   r_near_ = r_near;
   r_cut_ = r_cut;
   skin_ = skin;
@@ -27,7 +28,7 @@ bool NeighborList<D>::stale(double t, const Points& p, std::size_t n) const {
   // inside r_cut now only if its relative displacement exceeds the skin: at
   // most both non-affine displacements plus the shear of their height
   // difference, which is below r_cut + skin for any pair that close now.
-  const double shear = G_ * dt;
+  const double shear = G_ * dt, drift = u0_ * dt;
   // The arrays as locals: the loop then loads no pointer per particle.
   const Points now = p;
   Points then;
@@ -36,7 +37,7 @@ bool NeighborList<D>::stale(double t, const Points& p, std::size_t n) const {
   double m2 = 0;
 #pragma omp parallel for reduction(max : m2) schedule(static) if (m >= 512)
   for (std::ptrdiff_t i = 0; i < m; ++i) {
-    const double dx = now[0][i] - then[0][i] - shear * then[1][i];
+    const double dx = now[0][i] - then[0][i] - shear * then[1][i] - drift;
     double d2 = dx * dx;
     for (int k = 1; k < D; ++k) {
       const double d = now[k][i] - then[k][i];

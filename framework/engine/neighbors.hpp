@@ -34,7 +34,10 @@ class NeighborList {
   // G: the shear rate of the flow the particles are carried by (0: quiescent).
   // r_near: entries closer than this at the build are listed once more as
   // near(); until the next build only they can come closer than r_near - skin.
-  void configure(double r_cut, double skin, const Box<D>& box, double G = 0, double r_near = 0);
+  // u0: the flow's velocity along axis 0 at coordinate 0 of axis 1 (the flow
+  // is u0 + G y), so that a uniform part of the flow is no displacement either.
+  void configure(double r_cut, double skin, const Box<D>& box, double G = 0, double r_near = 0,
+                 double u0 = 0);
   // The box of the next build (a sheared box at its current offset), the
   // list kept until then.
   void set_box(const Box<D>& box) { box_ = box; }
@@ -70,7 +73,7 @@ class NeighborList {
   std::uint64_t builds() const { return builds_; }
 
  private:
-  double r_cut_ = 0, skin_ = 0, G_ = 0, t0_ = 0, r_near_ = 0;
+  double r_cut_ = 0, skin_ = 0, G_ = 0, t0_ = 0, r_near_ = 0, u0_ = 0;
   Box<D> box_;
   std::vector<std::uint32_t> near_, near_row_;
   std::array<std::vector<double>, D> p0_;  // positions at the build

@@ -61,8 +61,10 @@ Scene::Scene(Medium medium, std::unique_ptr<Domain> domain, std::unique_ptr<Norm
   // (2 R_p + h_x) before the next build.
   const double skin = 0.2 * medium_.R_p;
   const double r_near = profile_->contact() ? 2 * medium_.R_p + profile_->h_x() + skin : 0.0;
+  double u0 = 0;
+  if (dim_ == 3 && !domain_->linear_shear_flow(u0)) u0 = 0;
   if (dim_ == 3)
-    neighbors3_.configure(r_cut, skin, box3_, domain_->shear_rate(), r_near);
+    neighbors3_.configure(r_cut, skin, box3_, domain_->shear_rate(), r_near, u0);
   else
     neighbors_.configure(r_cut, skin, box_, domain_->shear_rate(), r_near);
 }
