@@ -110,31 +110,43 @@ void transfer(const Scene& from, Scene& to) {
 }
 
 // LAMMPS data file, atom_style sphere: id type diameter density x y z, then
-// Velocities: id vx vy vz wx wy wz. LAMMPS's read_data gives a 2D sphere the
-// mass 4/3 pi r^3 density, so density = rho_p reproduces Medium::mass().
+// Velocities: id vx vy vz wx wy wz. LAMMPS's read_data gives a sphere (2D or
+// 3D) the mass 4/3 pi r^3 density, so density = rho_p reproduces
+// Medium::mass(). A 2D state lies in z = 0 (box -R < z < R); a 3D one keeps its
+// z, in the periodic 0 <= z < W.
 void export_lammps_data(const std::string& path, const Scene& s, const Scenario& sc) {
   const Domain& d = s.domain();
-  const double L = d.Lx(), H = d.area() / L, R = sc.medium.R_p;
+  const State& st = s.state;
+  const bool three = st.three_d();
+  const Box3 b3 = three ? d.box3() : Box3{};
+  const double L = three ? b3.period(0) : d.Lx();
+  const double H = three ? b3.hi(1) - b3.lo(1) : d.area() / L, R = sc.medium.R_p;
+  const double W = three ? b3.period(2) : 0.0;
   const double pad = 4 * R;  // the walls are fixes; the box only has to hold the atoms
   std::ofstream out(path);
   if (!out) throw Error(fmt::format("{}: cannot write", path));
-  out << fmt::format("coagulum state of {} at t = {:.17g} s, {} particles\n\n", sc.name, s.state.t,
-                     s.state.size());
-  out << fmt::format("{} atoms\n1 atom types\n\n", s.state.size());
+  out << fmt::format("coagulum state of {} at t = {:.17g} s, {} particles\n\n", sc.name, st.t,
+                     st.size());
+  out << fmt::format("{} atoms\n1 atom types\n\n", st.size());
   out << fmt::format("0 {:.17g} xlo xhi\n{:.17g} {:.17g} ylo yhi\n{:.17g} {:.17g} zlo zhi\n\n", L,
-                     -pad, H + pad, -R, R);
+                     -pad, H + pad, three ? 0.0 : -R, three ? W : R);
   out << "Atoms # sphere\n\n";
-  const State& st = s.state;
-  for (std::size_t i = 0; i < st.size(); ++i) {
-    double x = st.x[i] - L * std::floor(st.x[i] / L);
-    if (x >= L) x -= L;
-    out << fmt::format("{} 1 {:.17g} {:.17g} {:.17g} {:.17g} 0\n", i + 1, 2 * R, sc.medium.rho_p, x,
-                       st.y[i]);
-  }
-  out << "\nVelocities\n\n";
+  auto wrap = [](double x, double P) {
+    x -= P * std::floor(x / P);
+    return x >= P ? x - P : x;
+  };
   for (std::size_t i = 0; i < st.size(); ++i)
-    out << fmt::format("{} {:.17g} {:.17g} 0 0 0 {:.17g}\n", i + 1, st.vx[i], st.vy[i],
-                       st.omega[i]);
+    out << fmt::format("{} 1 {:.17g} {:.17g} {:.17g} {:.17g} {:.17g}\n", i + 1, 2 * R,
+                       sc.medium.rho_p, wrap(st.x[i], L), st.y[i], three ? wrap(st.z[i], W) : 0.0);
+  out << "\nVelocities\n\n";
+  for (std::size_t i = 0; i < st.size(); ++i) {
+    if (three)
+      out << fmt::format("{} {:.17g} {:.17g} {:.17g} {:.17g} {:.17g} {:.17g}\n", i + 1, st.vx[i],
+                         st.vy[i], st.vz[i], st.omega_x[i], st.omega_y[i], st.omega[i]);
+    else
+      out << fmt::format("{} {:.17g} {:.17g} 0 0 0 {:.17g}\n", i + 1, st.vx[i], st.vy[i],
+                         st.omega[i]);
+  }
   if (!out) throw Error(fmt::format("{}: write failed", path));
 }
 
@@ -143,7 +155,10 @@ void export_lammps_params(const std::string& path, const Scene& s, const Scenari
                           const std::string& data, const std::string& table, int table_n) {
   const Domain& d = s.domain();
   const Medium& m = sc.medium;
-  const double L = d.Lx(), H = d.area() / L;
+  const bool three = s.state.three_d();
+  const Box3 b3 = three ? d.box3() : Box3{};
+  const double L = three ? b3.period(0) : d.Lx();
+  const double H = three ? b3.hi(1) - b3.lo(1) : d.area() / L;
   const double range = s.profile().range(), h_x = s.profile().h_x();
   double V = 0;
   for (const Wall& w : d.walls()) V = std::max(V, w.vx);
@@ -169,6 +184,8 @@ void export_lammps_params(const std::string& path, const Scene& s, const Scenari
   var("eta", m.eta_F, "Pa s");
   var("L", L, "m");
   var("H", H, "m, the upper wall");
+  if (three) var("W", b3.period(2), "m, the period in z");
+  var("dim", three ? 3 : 2, "-, dimension");
   var("G", d.shear_rate(), "s^-1");
   var("Vwall", V, "m s^-1, the upper wall");
   var("drag", 6 * pi * m.eta_F * m.R_p, "N s m^-1, Stokes");
@@ -183,7 +200,7 @@ void export_lammps_params(const std::string& path, const Scene& s, const Scenari
     var("a0", c.a0, "m");
     var("Rstar", c.R_star, "m");
   }
-  double alpha_f = 0.34, mu_f = 0.3, alpha_t = 0.34, theta = 0.01;
+  double alpha_f = 0.34, mu_f = 0.3, alpha_t = 0.34, theta = 0.01, mu_twist = NAN;
   for (const auto& [name, p] : sc.interactions) {
     if (name == "normal_dissipation" && p.has("alpha_f")) alpha_f = p["alpha_f"];
     if (name == "sliding") {
@@ -191,6 +208,7 @@ void export_lammps_params(const std::string& path, const Scene& s, const Scenari
       alpha_t = p["alpha_t"];
     }
     if (name == "rolling") theta = p["theta_crit"];
+    if (name == "twisting") mu_twist = p["mu_f"];
   }
   // LAMMPS's damping tsuji takes the restitution coefficient e and uses
   // alpha(e) from the same fit as normal_dissipation: invert it (alpha falls
@@ -205,6 +223,7 @@ void export_lammps_params(const std::string& path, const Scene& s, const Scenari
   var("alpha_t", alpha_t, "-");
   var("mu_f", mu_f, "-");
   var("theta_crit", theta, "rad");
+  if (std::isfinite(mu_twist)) var("mu_twist", mu_twist, "-, twisting's friction coefficient");
 }
 
 // The joined normal profile as a LAMMPS pair_style table file (keyword
@@ -285,12 +304,20 @@ std::string profile_phases(Scene& scene, const Scenario& sc, const std::function
   const double t_end_step = time_per_call([&] { scene.end_step(); }, budget);
   double t_build = 0;
   if (scene.has_pair_terms()) {
-    NeighborList<2> nl;
     const double h_x = scene.profile().h_x();
-    nl.configure(
-        2 * sc.medium.R_p + std::max(scene.profile().range(), std::isfinite(h_x) ? h_x : 0),
-        0.2 * sc.medium.R_p, scene.domain().box());
-    t_build = time_per_call([&] { nl.build(scene.state); }, budget);
+    const double r_cut =
+        2 * sc.medium.R_p + std::max(scene.profile().range(), std::isfinite(h_x) ? h_x : 0);
+    const State& st = scene.state;
+    if (st.three_d()) {
+      NeighborList<3> nl;
+      nl.configure(r_cut, 0.2 * sc.medium.R_p, scene.domain().box3());
+      const NeighborList<3>::Points p{st.x.data(), st.y.data(), st.z.data()};
+      t_build = time_per_call([&] { nl.build(st.t, p, st.size()); }, budget);
+    } else {
+      NeighborList<2> nl;
+      nl.configure(r_cut, 0.2 * sc.medium.R_p, scene.domain().box());
+      t_build = time_per_call([&] { nl.build(scene.state); }, budget);
+    }
   }
   const double seconds_per_step = time_per_call(step, budget);
   const double t_contact = std::max(0.0, t_compute - t_empty - t_particle - t_wall - t_normal);
@@ -399,9 +426,15 @@ int main(int argc, char** argv) {
     const std::size_t contacts0 = scene->contacts().size();
     const std::size_t touching0 = particles_in_contact(*scene);
     const double h_x = scene->profile().h_x();
-    const ClusterStats agg0 = find_aggregates(scene->state.x, scene->state.y,
-                                              {sc.medium.R_p, std::isfinite(h_x) ? h_x : 0.0,
-                                               scene->domain().periodic_x(), scene->domain().Lx()});
+    BondGeometry bg{sc.medium.R_p, std::isfinite(h_x) ? h_x : 0.0, scene->domain().periodic_x(),
+                    scene->domain().Lx()};
+    if (scene->state.three_d()) {
+      bg.dim = 3;
+      bg.box3 = scene->domain().box3();
+      bg.periodic_x = bg.box3.periodic(0);
+      bg.Lx = bg.box3.period(0);
+    }
+    const ClusterStats agg0 = find_aggregates(scene->state.x, scene->state.y, scene->state.z, bg);
     if (!lammps_data.empty()) export_lammps_data(lammps_data, *scene, sc);
     if (!lammps_params.empty())
       export_lammps_params(lammps_params, *scene, sc, lammps_data, lammps_table, table_n);

@@ -1,0 +1,25 @@
+# Bench scene (D): the 3D paper scene (scenarios/paper_3d.yaml): 10013 spheres
+# at phi = 0.40 in a 3.2 um x 1.6 um x 2.56 um shear cell (periodic in x and z,
+# walls at y = 0 and y = 1.6 um) at G = 6.4e4 s^-1, the paper's nine force
+# plug-ins plus twisting, velocity Verlet at dt = 1e-10 s. bench/run warms it
+# up with a lower double-layer barrier until aggregates are present (as scene
+# A), then times it at exactly these settings. Scene E is the same physics at
+# other particle counts (bench/run scales L, H and W together).
+scenario: bench_D_paper_3d
+seed: 1
+material: { R_p: 50e-9, rho_p: 1050, E: 40e6, nu: 0.2, gamma: 3e-3 }
+fluid:    { eta_F: 1.0e-3, T: 298.15, eps_r: 78.5 }
+domain:   { kind: shear_cell_3d, L: 3.2e-6, H: 1.6e-6, W: 2.56e-6, phi: 0.40, G: 6.4e4, min_gap: 3e-9 }
+interactions:
+  vdw:                { A_H: 1.3e-20, h_cut: 30e-9 }
+  edl:                { psi0: -0.040, kappa_inv: 1e-9, h_cut: 30e-9 }
+  jkr_shifted:        {}
+  normal_dissipation: { alpha_f: 0.34 }
+  sliding:            { mu_f: 0.3 }
+  rolling:            { theta_crit: 0.01 }
+  twisting:           { mu_f: 0.3 }
+  hydration_wall:     { F0: 2e8, delta0: 3e-10 }
+  stokes_drag:        {}
+  fluid_torque:       {}
+integrator: { kind: verlet, dt: 1e-10 }
+run:        { t_end: 1e-6, sample_dt: 4e-8 }
