@@ -3,6 +3,7 @@
 #include <unistd.h>
 
 #include <atomic>
+#include <cmath>
 #include <filesystem>
 #include <memory>
 #include <string>
@@ -21,6 +22,19 @@ inline std::unique_ptr<Scene> scene_from(const std::string& yaml, bool place = f
 inline std::string source_path(const std::string& rel) {
   return std::string(COAGULUM_SOURCE_DIR) + "/" + rel;
 }
+
+// Mean and standard error of the mean of independent samples.
+struct Mean {
+  double sum = 0, sum2 = 0;
+  double n = 0;
+  void add(double v) {
+    sum += v;
+    sum2 += v * v;
+    n += 1;
+  }
+  double mean() const { return sum / n; }
+  double se() const { return std::sqrt((sum2 / n - mean() * mean()) / (n - 1)); }
+};
 
 // A fresh directory, removed again at the end of the test.
 struct TempDir {

@@ -79,18 +79,7 @@ std::unique_ptr<Integrator> integrator_of(const Scenario& sc) {
   return Registry::global().make<Integrator>(sc.integrator_kind, sc.integrator, sc.medium);
 }
 
-// Mean and standard error of the mean of independent samples.
-struct Mean {
-  double sum = 0, sum2 = 0;
-  double n = 0;
-  void add(double v) {
-    sum += v;
-    sum2 += v * v;
-    n += 1;
-  }
-  double mean() const { return sum / n; }
-  double se() const { return std::sqrt((sum2 / n - mean() * mean()) / (n - 1)); }
-};
+using test::Mean;
 
 // The thermal statistics of a run of the cell at shear rate G, step dt.
 struct Thermal {

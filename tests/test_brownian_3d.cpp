@@ -25,16 +25,7 @@ const double kMass = 4.0 / 3.0 * kPi * kR * kR * kR * kRho, kInertia = 0.4 * kMa
 const double kZeta = 6 * kPi * kEta * kR, kZetaR = kPi * kEta * 8 * kR * kR * kR;
 const double kTau = kMass / kZeta, kTauR = kInertia / kZetaR, kD = kT / kZeta;
 
-struct Mean {
-  double sum = 0, sum2 = 0, n = 0;
-  void add(double v) {
-    sum += v;
-    sum2 += v * v;
-    n += 1;
-  }
-  double mean() const { return sum / n; }
-  double se() const { return std::sqrt((sum2 / n - mean() * mean()) / (n - 1)); }
-};
+using test::Mean;
 
 void check_within(const std::string& what, const Mean& m, double expected, double inflate = 1) {
   MESSAGE(fmt::format("{}: {:.5f} (theory {:.5f}, standard error {:.5f})", what, m.mean(), expected,
