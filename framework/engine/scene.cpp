@@ -351,8 +351,6 @@ void Scene::pair_rows(const State& s, std::size_t begin, std::size_t end, const 
   [[maybe_unused]] const double* z = D == 3 ? s.z.data() : nullptr;
   [[maybe_unused]] double* fz = D == 3 ? f.fz.data() : nullptr;
   [[maybe_unused]] const Box3 box3 = box3_at(s.t);
-  [[maybe_unused]] const bool sheared = box3.sheared();
-  [[maybe_unused]] const double inv_Lg = box3.inverse_period(1), dv_image = image_velocity();
   for (std::size_t i = begin; i < end; ++i) {
     const std::uint32_t* row_end = nl.end(i);
     for (const std::uint32_t* p = nl.begin(i); p != row_end; ++p) {
@@ -397,9 +395,8 @@ void Scene::pair_rows(const State& s, std::size_t begin, std::size_t end, const 
       if constexpr (D == 2)
         k = kinematics(s, i, j, nx, ny, lever, cc->R_star);
       else
-        k = kinematics3(
-            s, i, j, {nx, ny, dz * inv_r}, lever, cc->R_star,
-            sheared ? dv_image * static_cast<double>(Box3::image_count(y[j] - y[i], inv_Lg)) : 0.0);
+        k = kinematics3(s, i, j, {nx, ny, dz * inv_r}, lever, cc->R_star,
+                        image_dv(box3, y[i], y[j]));
       const double* hp = zeros;
       double* rp = nullptr;
       if (history_size_ > 0) {
@@ -484,11 +481,21 @@ bool Scene::end_step_d() {
   std::vector<Contact>& now = next_contacts_;
   std::vector<double>& hist = next_history_;
   int any_changed = 0;
+  // The 3D box at this state's time, taken once (its Lees-Edwards offset).
+  [[maybe_unused]] const Box3 b3 = box3_at(state.t);
   auto mark = [&](std::size_t lo, std::size_t hi) {
     std::size_t c = 0;
     for (std::size_t e = lo; e < hi; ++e) {
       const std::size_t i = near_rows[e], j = base[near[e]];
-      const bool in = distance2(state, i, j) < r2_hx_;  // the pair loop's test
+      double r2;  // the pair loop's test
+      if constexpr (D == 2) {
+        r2 = distance2(state, i, j);
+      } else {
+        const Box3::Vec d = b3.separation({state.x[i], state.y[i], state.z[i]},
+                                          {state.x[j], state.y[j], state.z[j]});
+        r2 = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
+      }
+      const bool in = r2 < r2_hx_;
       in_contact_[e] = in;
       c += in;
     }
@@ -521,15 +528,11 @@ bool Scene::end_step_d() {
           r = std::sqrt(dx * dx + dy * dy);
           kin = kinematics(state, i, j, dx / r, dy / r, 0.5 * r, cc.R_star);
         } else {
-          const Box3 b = box3_at(state.t);
-          const Box3::Vec d = b.separation({state.x[i], state.y[i], state.z[i]},
-                                           {state.x[j], state.y[j], state.z[j]});
+          const Box3::Vec d = b3.separation({state.x[i], state.y[i], state.z[i]},
+                                            {state.x[j], state.y[j], state.z[j]});
           r = std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
-          const double dv =
-              b.sheared() ? image_velocity() * static_cast<double>(Box3::image_count(
-                                                   state.y[j] - state.y[i], b.inverse_period(1)))
-                          : 0.0;
-          kin = kinematics3(state, i, j, {d[0] / r, d[1] / r, d[2] / r}, 0.5 * r, cc.R_star, dv);
+          kin = kinematics3(state, i, j, {d[0] / r, d[1] / r, d[2] / r}, 0.5 * r, cc.R_star,
+                            image_dv(b3, state.y[i], state.y[j]));
         }
         const ContactGeom g = cm->geometry(r - R2);
         geom_cache_[k] = g;  // the pair loop at this state reuses it

@@ -84,9 +84,8 @@ class Scene {
   void restore_contacts(std::vector<Contact> contacts, std::vector<double> history);
 
   std::uint64_t rhs_evaluations() const { return rhs_evaluations_; }
-  // The neighbour list of a 2D scene (neighbors()) and of a 3D one.
+  // The neighbour list of a 2D scene.
   const NeighborList<2>& neighbors() const { return neighbors_; }
-  const NeighborList<3>& neighbors3() const { return neighbors3_; }
   // The neighbour list's pairs and builds so far.
   std::size_t neighbor_pairs() const {
     return dim_ == 3 ? neighbors3_.pairs() : neighbors_.pairs();
@@ -109,11 +108,13 @@ class Scene {
     const double L_f = box3_.period(0), L_g = box3_.period(1);
     return box3_.with_shear_offset(std::fmod(domain_->shear_rate() * L_g * t, L_f));
   }
-  // The velocity of the image of a particle `images` periods up the
-  // gradient axis relative to the particle's own: G L_y along the flow per
-  // period (0 unless sheared).
-  double image_velocity() const {
-    return box3_.sheared() ? domain_->shear_rate() * box3_.period(1) : 0.0;
+  // What j's nearest image across the sheared faces of b adds to the flow
+  // component of v_i - v_j: m G L_y for the image m periods down the
+  // gradient axis (0 unless sheared).
+  double image_dv(const Box3& b, double y_i, double y_j) const {
+    if (!b.sheared()) return 0.0;
+    return domain_->shear_rate() * b.period(1) *
+           static_cast<double>(Box3::image_count(y_j - y_i, b.inverse_period(1)));
   }
   // dx reduced to its nearest periodic image of period L (Box::nearest_image).
   static double nearest_image(double dx, double L, double inv_L) {
