@@ -3,8 +3,9 @@
 // Box3::separation (no cell grid, no pair list: nothing the placement uses),
 // at phi = 0.5 with 10^4 spheres in a shear cell (walls in y) and in a
 // periodic box, small boxes at phi = 0.3 (a Lees-Edwards box included),
-// reproducibility from the seed, the spread of the centres over slabs, and the
-// refusals.
+// dilute boxes (placed by random sequential addition) and their pair density
+// near contact, reproducibility from the seed, the spread of the centres over
+// slabs, and the refusals.
 #include <doctest/doctest.h>
 
 #include <algorithm>
@@ -180,6 +181,57 @@ TEST_CASE("pack_spheres: small boxes at phi = 0.3") {
     const Box3 box = Box3().with_period(0, d).with_period(1, d).with_period(2, d);
     CHECK(pack_spheres(box, 0, R, gap, 1).empty());
   }
+}
+
+TEST_CASE("pack_spheres: dilute boxes at phi = 0.05") {
+  for (std::size_t n : {1, 7, 600}) {
+    CAPTURE(n);
+    const double L = side_for(n, 0.05);
+    check_placement(Box3().with_period(0, L).with_period(1, L).with_period(2, L),
+                    pack_spheres(Box3().with_period(0, L).with_period(1, L).with_period(2, L), n, R,
+                                 30e-9, 100 + n),
+                    n, R, 30e-9);
+    const Box3 walls = Box3().with_period(0, L).with_walls(1, -0.2 * L, 0.8 * L).with_period(2, L);
+    check_placement(walls, pack_spheres(walls, n, R, 30e-9, 200 + n), n, R, 30e-9);
+    const Box3 sheared =
+        Box3().with_period(0, L).with_period(1, L).with_period(2, L).with_shear(1, 0, 0.37 * L);
+    check_placement(sheared, pack_spheres(sheared, n, R, 30e-9, 300 + n), n, R, 30e-9);
+  }
+}
+
+// The start a dilute-limit measurement assumes (MODEL.md §8): pairs spread
+// uniformly beyond the excluded diameter d0 = 2 R + min_gap. The pairs with
+// centres in [d0, 1.1 d0) are counted against the uniform expectation E =
+// N (N - 1) / 2 V times the shell's volume (E = 233 here, Poisson sigma 6.6 %).
+// The hard-sphere pair density at contact exceeds the uniform one by O(phi):
+// Carnahan-Starling's g(d0) = (1 - eta / 2) / (1 - eta)^3 = 1.12 at the
+// excluded fraction eta = 0.044, an upper bound for the shell's mean. So the
+// count must lie within 4 sigma of [1, 1.12] E. Pushing drawn overlaps apart
+// instead puts them on the shell (2.0 E at these numbers).
+TEST_CASE("pack_spheres: a dilute placement's pairs are uniform beyond the excluded diameter") {
+  const std::size_t n = 4000;
+  const double min_gap = 30e-9, d0 = 2 * R + min_gap, phi = 0.02;
+  const double L = side_for(n, phi);
+  const Box3 box = Box3().with_period(0, L).with_period(1, L).with_period(2, L);
+  const std::vector<Vec3> p = pack_spheres(box, n, R, min_gap, 5);
+  REQUIRE(p.size() == n);
+  const double r1 = d0, r2 = 1.1 * d0;
+  double shell = 0;
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t j = i + 1; j < n; ++j) {
+      const Vec3 s = box.separation(p[i], p[j]);
+      const double r = std::sqrt(s[0] * s[0] + s[1] * s[1] + s[2] * s[2]);
+      if (r >= r1 && r < r2) shell += 1;
+    }
+  const double nn = static_cast<double>(n);
+  const double E =
+      nn * (nn - 1) / 2 / (L * L * L) * 4.0 / 3.0 * kPi * (r2 * r2 * r2 - r1 * r1 * r1);
+  const double eta = phi * std::pow(d0 / (2 * R), 3);
+  const double g_cs = (1 - eta / 2) / std::pow(1 - eta, 3);
+  MESSAGE("pairs in the shell " << shell << ", uniform " << E << ", ratio " << shell / E
+                                << ", Carnahan-Starling contact " << g_cs);
+  CHECK(shell > E - 4 * std::sqrt(E));
+  CHECK(shell < g_cs * E + 4 * std::sqrt(g_cs * E));
 }
 
 TEST_CASE("pack_spheres: what it refuses") {

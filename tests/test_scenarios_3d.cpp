@@ -1,6 +1,7 @@
 // The 3D scenarios shipped in scenarios/: they load, compose, and place their
 // spheres (paper_3d: 10013 at phi = 0.40) with every surface gap at least
-// min_gap, checked here pair by pair on a brute-force sweep in x.
+// min_gap (and R + min_gap from the walls where there are walls), checked
+// here pair by pair on a brute-force sweep in x.
 #include <doctest/doctest.h>
 
 #include <algorithm>
@@ -24,10 +25,11 @@ void check_scenario(const std::string& rel, std::size_t n_expected) {
   const double R = sc.medium.R_p, gap = sc.domain["min_gap"];
   const Box3 box = scene->box3();
   double least = INFINITY;
-  for (std::size_t i = 0; i < s.size(); ++i) {
-    CHECK(s.y[i] >= R + gap * (1 - 1e-9));
-    CHECK(s.y[i] <= box.hi(1) - R - gap * (1 - 1e-9));
-  }
+  if (box.walled(1))
+    for (std::size_t i = 0; i < s.size(); ++i) {
+      CHECK(s.y[i] >= R + gap * (1 - 1e-9));
+      CHECK(s.y[i] <= box.hi(1) - R - gap * (1 - 1e-9));
+    }
   // Sorted by wrapped x (with images of the first 2R + gap past the period),
   // each centre meets only those within 2R + gap further on.
   const double reach = 2 * R + gap, L = box.period(0);
@@ -51,4 +53,9 @@ void check_scenario(const std::string& rel, std::size_t n_expected) {
 TEST_CASE("scenarios: quickstart_3d and paper_3d place their spheres at the least gap") {
   check_scenario("scenarios/quickstart_3d.yaml", 440);
   check_scenario("scenarios/paper_3d.yaml", 10013);
+}
+
+TEST_CASE("scenarios: the dilute 3D scenes - bulk and between walls - place their spheres") {
+  check_scenario("scenarios/dilute_vdw_3d.yaml", 1935);
+  check_scenario("scenarios/dilute_vdw_3d_walls.yaml", 2301);
 }

@@ -1,6 +1,16 @@
 #include "framework/engine/packing.hpp"
 
-// The method: every centre drawn uniformly at once (overlapping), then the
+// Two methods. Dilute placements (phi below kRsaMax, counting min_gap) are
+// random sequential addition: centres drawn uniformly one after another, each
+// kept when it clears every sphere kept before it (a cell grid finds them).
+// Its pairs are spread uniformly beyond the excluded diameter, up to
+// corrections of order phi: the start that a dilute-limit measurement assumes
+// (MODEL.md §8), whereas the relaxation below leaves the pairs it pushed
+// apart on a shell just outside the diameter (a pair density twice the
+// uniform one there at phi = 0.02 with min_gap 30 nm). Denser placements,
+// which random addition would not reach or reach slowly, are relaxed:
+//
+// every centre drawn uniformly at once (overlapping), then the
 // overlaps relaxed away at the full diameter, a quench of soft spheres below
 // jamming. A sweep projects every overlapping pair apart along its line of
 // centres, each sphere by half the overlap times an over-relaxation factor
@@ -57,6 +67,11 @@ constexpr int kWindow = 50;
 constexpr double kProgress = 0.95;
 constexpr int kIdleWindows = 4;
 constexpr long kMaxSweeps = 5000;
+// Random sequential addition below this fraction (counting min_gap; its
+// jamming limit is about 0.38), with at most kRsaDraws draws per sphere
+// before the relaxation takes over.
+constexpr double kRsaMax = 0.2;
+constexpr std::uint64_t kRsaDraws = 200;
 
 using Vec3 = std::array<double, 3>;
 
@@ -207,6 +222,97 @@ class Relaxation {
   bool stale_ = true;
 };
 
+// Random sequential addition of n centres of diameter d (at the box's nearest
+// images) with wall distance w, or an empty result when the draws run out.
+std::vector<Vec3> sequential_addition(const Box3& box, std::size_t n, double d, double w,
+                                      const random::Key& key) {
+  std::array<long, 3> cells{};
+  std::array<double, 3> origin{}, extent{};
+  for (int k = 0; k < 3; ++k) {
+    const auto u = static_cast<std::size_t>(k);
+    origin[u] = box.periodic(k) ? 0.0 : box.lo(k);
+    extent[u] = box.periodic(k) ? box.period(k) : box.hi(k) - box.lo(k);
+    cells[u] = std::max(1L, static_cast<long>(std::floor(extent[u] / d)));
+    // no more cells than spheres along all axes together keeps the grid small
+    while (static_cast<double>(cells[0]) * static_cast<double>(cells[1]) *
+               static_cast<double>(cells[2]) >
+           8.0 * static_cast<double>(n) + 64)
+      cells[u] = std::max(1L, cells[u] / 2);
+  }
+  const auto cell_of = [&](const Vec3& p, int k) {
+    const auto u = static_cast<std::size_t>(k);
+    const long c = static_cast<long>(std::floor((p[u] - origin[u]) / extent[u] * cells[u]));
+    return std::clamp(c, 0L, cells[u] - 1);
+  };
+  const auto flat = [&](long a, long b, long c) {
+    return static_cast<std::size_t>((a * cells[1] + b) * cells[2] + c);
+  };
+  std::vector<std::vector<std::uint32_t>> grid(
+      static_cast<std::size_t>(cells[0] * cells[1] * cells[2]));
+  std::vector<Vec3> kept;
+  kept.reserve(n);
+  const double d2 = d * d;
+  std::vector<std::size_t> near;
+  for (std::uint64_t draw = 0; kept.size() < n && draw < kRsaDraws * n; ++draw) {
+    const random::Counter c{static_cast<std::uint32_t>(draw),
+                            static_cast<std::uint32_t>(draw >> 32), 1, kPurpose << 8};
+    const random::Counter r = random::philox4x32_10(c, key);
+    Vec3 p;
+    for (int k = 0; k < 3; ++k) {
+      const auto u = static_cast<std::size_t>(k);
+      const double x = random::open_uniform(r[u]);
+      p[u] = box.periodic(k) ? x * box.period(k) : box.lo(k) + w + x * (extent[u] - 2 * w);
+    }
+    // the cells within one cell of p's (each once, also when an axis has
+    // fewer than three cells); across a sheared face the images are offset
+    // along the flow axis, so there every cell of the flow axis is taken
+    near.clear();
+    const int g = box.shear_gradient(), f = box.shear_flow();
+    std::array<long, 3> c0{cell_of(p, 0), cell_of(p, 1), cell_of(p, 2)};
+    for (long a = -1; a <= 1; ++a)
+      for (long b = -1; b <= 1; ++b)
+        for (long e = -1; e <= 1; ++e) {
+          std::array<long, 3> q{c0[0] + a, c0[1] + b, c0[2] + e};
+          bool inside = true, across = false;
+          for (int k = 0; k < 3; ++k) {
+            const auto u = static_cast<std::size_t>(k);
+            if (q[u] >= 0 && q[u] < cells[u]) continue;
+            if (!box.periodic(k)) {
+              inside = false;
+            } else {
+              q[u] = (q[u] % cells[u] + cells[u]) % cells[u];
+              across = across || k == g;
+            }
+          }
+          if (!inside) continue;
+          if (!across) {
+            near.push_back(flat(q[0], q[1], q[2]));
+            continue;
+          }
+          const auto uf = static_cast<std::size_t>(f);
+          for (q[uf] = 0; q[uf] < cells[uf]; ++q[uf]) near.push_back(flat(q[0], q[1], q[2]));
+        }
+    std::sort(near.begin(), near.end());
+    near.erase(std::unique(near.begin(), near.end()), near.end());
+    bool clear = true;
+    for (std::size_t g : near) {
+      for (std::uint32_t j : grid[g]) {
+        const Vec3 s = box.separation(p, kept[j]);
+        if (s[0] * s[0] + s[1] * s[1] + s[2] * s[2] < d2) {
+          clear = false;
+          break;
+        }
+      }
+      if (!clear) break;
+    }
+    if (!clear) continue;
+    grid[flat(c0[0], c0[1], c0[2])].push_back(static_cast<std::uint32_t>(kept.size()));
+    kept.push_back(p);
+  }
+  if (kept.size() < n) kept.clear();
+  return kept;
+}
+
 }  // namespace
 
 std::vector<std::array<double, 3>> pack_spheres(const Box3& box, std::size_t n, double R,
@@ -257,9 +363,15 @@ std::vector<std::array<double, 3>> pack_spheres(const Box3& box, std::size_t n, 
         min_gap > 0 ? fmt::format(" ({:.3g} counting min_gap around every sphere)", phi_eff) : "",
         kPhiMax));
 
+  const random::Key key{static_cast<std::uint32_t>(seed), static_cast<std::uint32_t>(seed >> 32)};
+  if (phi_eff <= kRsaMax) {
+    // the exact constraints, with the relaxation's check's margin on the pairs
+    std::vector<Vec3> added = sequential_addition(box, n, d * (1 + 2e-9), w * (1 + 1e-9), key);
+    if (!added.empty()) return added;
+  }
+
   Relaxation relax(box, n, dt);
   std::vector<Vec3>& x = relax.positions();
-  const random::Key key{static_cast<std::uint32_t>(seed), static_cast<std::uint32_t>(seed >> 32)};
   for (std::size_t i = 0; i < n; ++i) {
     const random::Counter c{static_cast<std::uint32_t>(i), static_cast<std::uint32_t>(i >> 32), 0,
                             kPurpose << 8};
