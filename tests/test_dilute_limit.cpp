@@ -8,7 +8,7 @@
 // dynamics of scripts/two_body_capture: overdamped relative motion,
 // free-draining Stokes drag, the shifted vdW force). A pairing the reference
 // does not predict would be a difference of the pair physics (or a many-body
-// effect, which at this dilution the full runs show to be absent: 0 of 1658).
+// effect, which at this dilution the full runs show to be absent: 0 of 1912).
 // The capture time must match to about the frame interval (50 ns): the
 // observed time is the first frame at which the pair is bonded.
 #include <doctest/doctest.h>
