@@ -531,3 +531,252 @@ print("ok")
                                 COAGULUM_SOURCE_DIR, traj, dir.sub("none.png"))
                         .c_str()) != 0);
 }
+
+// ---------------------------------------------------------------- Lees-Edwards
+
+namespace {
+
+// A lees_edwards_3d run (bulk shear, images across the y faces): L = H = W =
+// 0.6 um, G = 1e7 s^-1, so that the image offset G H t passes L twice by
+// t_end = 2e-7 s and doublets form across the moving faces.
+constexpr double kLe = 0.6e-6, kGe = 1e7;
+
+Scenario lees_edwards(const std::vector<std::string>& sets = {}) {
+  return parse_scenario(
+      "scenario: le_out\nseed: 3\n"
+      "material: { R_p: 50e-9, rho_p: 1050, E: 40e6, nu: 0.2, gamma: 3e-3 }\n"
+      "fluid: { eta_F: 1.0e-3, T: 298.15, eps_r: 78.5 }\n"
+      "domain: { kind: lees_edwards_3d, L: 0.6e-6, H: 0.6e-6, W: 0.6e-6, phi: 0.2, G: 1e7, "
+      "min_gap: 1e-9 }\n"
+      "interactions:\n"
+      "  vdw: { A_H: 1.3e-20, h_cut: 30e-9 }\n"
+      "  edl: { psi0: -0.010, kappa_inv: 1e-9, h_cut: 30e-9 }\n"
+      "  jkr_shifted: {}\n  normal_dissipation: {}\n  sliding: {}\n  rolling: {}\n"
+      "  twisting: {}\n  stokes_drag: {}\n  fluid_torque: {}\n"
+      "integrator: { kind: verlet, dt: 1e-10 }\n"
+      "run: { t_end: 2e-7, sample_dt: 1e-8, checkpoint_every: 4 }\n",
+      "<le_out>", sets);
+}
+
+// Union-find of the bond graph computed here, by hand: the images of j are at
+// (x_j + k Delta + a L, y_j + k H, z_j + c W) (the image one period up y
+// displaced by +Delta along x), a bond a centre distance below 2 R_p + h_bond
+// at the nearest image. Returns each particle's root; `across` counts the
+// bonds whose nearest image lies across a y face.
+std::vector<std::size_t> components_by_hand(const Eigen::ArrayXd& x, const Eigen::ArrayXd& y,
+                                            const Eigen::ArrayXd& z, double delta, double h_bond,
+                                            std::size_t& across) {
+  const std::size_t n = static_cast<std::size_t>(x.size());
+  std::vector<std::size_t> root(n);
+  for (std::size_t i = 0; i < n; ++i) root[i] = i;
+  auto find = [&](std::size_t i) {
+    while (root[i] != i) i = root[i] = root[root[i]];
+    return i;
+  };
+  const double r_c = 2 * kR + h_bond;
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t j = i + 1; j < n; ++j) {
+      const auto a = static_cast<Eigen::Index>(i), b = static_cast<Eigen::Index>(j);
+      double best = INFINITY;
+      long best_k = 0;
+      for (long k = -2; k <= 2; ++k) {  // j's image k periods up y
+        const double dy = y[b] + static_cast<double>(k) * kLe - y[a];
+        double dx = x[b] + static_cast<double>(k) * delta - x[a];
+        dx -= kLe * std::round(dx / kLe);
+        double dz = z[b] - z[a];
+        dz -= kLe * std::round(dz / kLe);
+        const double d = std::sqrt(dx * dx + dy * dy + dz * dz);
+        if (d < best) {
+          best = d;
+          best_k = k;
+        }
+      }
+      if (best < r_c) {
+        across += best_k != 0;
+        root[find(i)] = find(j);
+      }
+    }
+  for (std::size_t i = 0; i < n; ++i) root[i] = find(i);
+  return root;
+}
+
+// Whether two labellings group the particles alike.
+bool same_partition(const std::vector<std::size_t>& a, const std::vector<int>& b) {
+  for (std::size_t i = 0; i < a.size(); ++i)
+    for (std::size_t j = i + 1; j < a.size(); ++j)
+      if ((a[i] == a[j]) != (b[i] == b[j])) return false;
+  return true;
+}
+
+}  // namespace
+
+TEST_CASE(
+    "lees_edwards_3d: the trajectory stores each frame's image offset G H t mod L - analyze finds "
+    "the run's aggregates across the moving face") {
+  TempDir dir;
+  const RunResult run = run_scenario(lees_edwards(), options(dir.sub("run")));
+  REQUIRE(run.complete);
+  const std::string path = dir.sub("run/trajectory.h5");
+  const TrajectoryReader r(path);
+  REQUIRE(r.lees_edwards());
+  CHECK(r.shear_gradient() == 1);  // the images across the y faces ...
+  CHECK(r.shear_flow() == 0);      // ... offset along x
+  CHECK(r.shear_period() == kLe);
+  REQUIRE(r.frames() == 21);
+  const auto times = r.frame_times();
+  const auto offsets = r.lees_edwards_offsets();
+  REQUIRE(offsets.size() == 21);
+  // By hand: G H t reduced into [0, L) (G > 0), at each frame's time.
+  double worst = 0;
+  int wraps = 0;
+  for (std::size_t k = 0; k < offsets.size(); ++k) {
+    const double raw = kGe * kLe * times[k];
+    const double expected = raw - kLe * std::floor(raw / kLe);
+    worst = std::max(worst, std::fabs(offsets[k] - expected));
+    CHECK(offsets[k] >= 0);
+    CHECK(offsets[k] < kLe);
+    if (k > 0) wraps += offsets[k] < offsets[k - 1];
+  }
+  MESSAGE("worst |offset - G H t mod L| = " << worst << " m over " << offsets.size()
+                                            << " frames; the offset wrapped " << wraps << " times");
+  CHECK(worst <= 1e-12 * kLe);
+  CHECK(wraps == 2);  // G H t_end / L = 2: both wraps are in the file
+
+  // The stored aggregates are the components of the bond graph built here
+  // from the file alone (positions, offsets, h_bond), with the documented
+  // sign: the image at y + H displaced by +Delta. The opposite sign groups
+  // the particles otherwise (the offset and its sign matter here).
+  const double h_bond = std::get<double>(find_entry(run.summary, "h_bond")->value);
+  Eigen::ArrayXd x, y, z;
+  std::size_t across = 0, mismatched = 0, mismatched_flipped = 0;
+  for (std::size_t k = 0; k < r.frames(); ++k) {
+    r.positions(k, x, y, z);
+    const auto labels = r.aggregates(k);
+    mismatched += !same_partition(components_by_hand(x, y, z, offsets[k], h_bond, across), labels);
+    std::size_t ignored = 0;
+    mismatched_flipped +=
+        !same_partition(components_by_hand(x, y, z, -offsets[k], h_bond, ignored), labels);
+  }
+  MESSAGE(across << " bonds across a y face over the frames; frames grouped otherwise with -Delta: "
+                 << mismatched_flipped);
+  CHECK(across > 0);
+  CHECK(mismatched == 0);
+  CHECK(mismatched_flipped > 0);
+
+  // `coagulum analyze` finds the run's aggregates at every frame: the same
+  // final counts and the same kinetics (which every frame enters).
+  const Summary a = analyze_trajectory(path);
+  for (const char* key : {"n_p", "n_p2", "n_aggregates", "largest_aggregate"})
+    CHECK(count_entry(a, key) == count_entry(run.summary, key));
+  CHECK(count_entry(a, "n_p") > 0);
+  CHECK(find_entry(a, "k11")->value == find_entry(run.summary, "k11")->value);
+  CHECK(find_entry(a, "t_c11")->value == find_entry(run.summary, "t_c11")->value);
+}
+
+TEST_CASE("lees_edwards_3d: analyze refuses a trajectory without image offsets - naming the file") {
+  TempDir dir;
+  const Scenario sc = lees_edwards();
+  // A file as one written before the offsets were stored: the run's box,
+  // its scenario, no Lees-Edwards images named.
+  TrajectoryHeader h;
+  h.particles = 3;
+  h.dimension = 3;
+  h.periodic_x = h.periodic_z = true;
+  h.Lx = h.Lz = kLe;
+  h.scenario_yaml = sc.resolved_yaml;
+  State s;
+  s.resize(3, 3);
+  s.x << 1e-7, 2e-7, 3e-7;
+  s.y << 1e-7, 3e-7, 5e-7;
+  const std::string old = dir.sub("old.h5");
+  {
+    TrajectoryWriter w(old, h);
+    w.append_frame(0, 0.0, s, {0, 1, 2});
+    w.append_observables(0, 0.0, ClusterStats{});
+    w.commit();
+  }
+  CHECK_FALSE(TrajectoryReader(old).lees_edwards());
+  auto error_of = [](auto&& f) -> std::string {
+    try {
+      f();
+    } catch (const Error& e) {
+      return e.what();
+    }
+    return "";
+  };
+  CHECK(contains(error_of([&] { TrajectoryReader(old).lees_edwards_offsets(); }),
+                 old + ": /observables/lees_edwards_offset: no such dataset"));
+  const std::string m = error_of([&] { analyze_trajectory(old); });
+  MESSAGE(m);
+  CHECK(contains(m, old + ": the scenario's domain 'lees_edwards_3d' has Lees-Edwards images, "
+                          "and the file names none"));
+  CHECK(contains(m, "/observables/lees_edwards_offset"));
+
+  // The writer takes an offset with each frame of a sheared file, and only there.
+  h.shear_gradient = 1;
+  h.shear_flow = 0;
+  h.shear_period = kLe;
+  {
+    TrajectoryWriter w(dir.sub("a.h5"), h);
+    CHECK_THROWS_WITH_AS(w.append_frame(0, 0.0, s, {0, 1, 2}),
+                         doctest::Contains("needs its image offset"), Error);
+  }
+  {
+    TrajectoryWriter w(dir.sub("b.h5"), h);
+    CHECK_THROWS_WITH_AS(w.append_frame(0, 0.0, s, {0, 1, 2}, NAN),
+                         doctest::Contains("an image offset that is not finite"), Error);
+  }
+  h.shear_gradient = -1;
+  {
+    TrajectoryWriter w(dir.sub("c.h5"), h);
+    CHECK_THROWS_WITH_AS(w.append_frame(0, 0.0, s, {0, 1, 2}, 1e-7),
+                         doctest::Contains("an image offset for a trajectory without"), Error);
+  }
+  h.shear_gradient = h.shear_flow = 0;
+  CHECK_THROWS_WITH_AS(TrajectoryWriter(dir.sub("d.h5"), h),
+                       doctest::Contains("Lees-Edwards images need a 3D model, distinct gradient "
+                                         "and flow axes"),
+                       Error);
+}
+
+TEST_CASE("lees_edwards_3d: a killed run resumed ends bit for bit where the whole run does") {
+  // The offset is a function of t alone (Scene::box3_at): the checkpoint's
+  // time rebuilds it, and the resumed trajectory's offsets, aggregates and
+  // states are those of the uninterrupted run. Frames every other sample.
+  TempDir dir;
+  const Scenario sc = lees_edwards({"run.t_end=1.2e-7", "run.trajectory_every=2"});
+  run_scenario(sc, options(dir.sub("whole")));
+  run_and_kill(sc, options(dir.sub("cut")), 9);
+  {
+    const Checkpoint c = read_checkpoint(dir.sub("cut/checkpoint.h5"));
+    CHECK(c.samples == 8);
+    CHECK_FALSE(c.contacts.empty());
+    CHECK(TrajectoryReader(dir.sub("cut/trajectory.h5")).frames() == 5);  // samples 0, 2, .., 8
+  }
+  run_scenario(sc, options(dir.sub("cut"), true));
+  check_same_trajectory(dir.sub("whole/trajectory.h5"), dir.sub("cut/trajectory.h5"));
+  check_same_final_state(dir.sub("whole"), dir.sub("cut"));
+  const TrajectoryReader a(dir.sub("whole/trajectory.h5")), b(dir.sub("cut/trajectory.h5"));
+  REQUIRE(a.frames() == 7);  // samples 0, 2, .., 12
+  CHECK(a.lees_edwards_offsets() == b.lees_edwards_offsets());
+  const auto t = b.frame_times();
+  const auto o = b.lees_edwards_offsets();
+  for (std::size_t k = 0; k < t.size(); ++k) {
+    const double raw = kGe * kLe * t[k];
+    CHECK(o[k] == doctest::Approx(raw - kLe * std::floor(raw / kLe)).epsilon(1e-12));
+  }
+}
+
+TEST_CASE("MDAnalysis opens a lees_edwards_3d trajectory - with each frame's image offset") {
+  if (std::system("/usr/bin/python3 -c 'import MDAnalysis' >/dev/null 2>&1") != 0)
+    FAIL(
+        "MDAnalysis is not installed for /usr/bin/python3: run scripts/setup "
+        "(it installs Debian's python3-mdanalysis)");
+  TempDir dir;
+  run_scenario(lees_edwards({"run.t_end=1e-7"}), options(dir.sub("run")));
+  const std::size_t n = TrajectoryReader(dir.sub("run/trajectory.h5")).particles();
+  const std::string cmd = fmt::format(
+      "PYTHONWARNINGS=ignore /usr/bin/python3 {}/tests/mdanalysis/open_lees_edwards.py {} {} 11",
+      COAGULUM_SOURCE_DIR, dir.sub("run/trajectory.h5"), n);
+  CHECK(std::system(cmd.c_str()) == 0);
+}

@@ -98,13 +98,34 @@ Summary analyze_trajectory(const std::string& path, std::optional<double> h_bond
                             in.model_dimension(), sc.domain_kind, scene->dimension()));
   const AnalysisSetup a = analysis_setup(sc, *scene, in.particles(), h_bond);
   const auto times = in.frame_times();
+  // Lees-Edwards images: each frame's offset as the file stores it (the
+  // images are those of the run, whatever the scenario would give now).
+  std::vector<double> offsets;
+  const bool sheared = scene->dimension() == 3 && scene->box3().sheared();
+  if (sheared) {
+    const Box3& b = scene->box3();
+    if (!in.lees_edwards())
+      throw Error(fmt::format(
+          "{}: the scenario's domain '{}' has Lees-Edwards images, and the file names none "
+          "(/particles/all/box@lees_edwards_axes) nor stores their offsets "
+          "(/observables/lees_edwards_offset): a file written before they were stored",
+          path, sc.domain_kind));
+    if (in.shear_gradient() != b.shear_gradient() || in.shear_flow() != b.shear_flow() ||
+        in.shear_period() != b.period(b.shear_gradient()))
+      throw Error(fmt::format(
+          "{}: the file's Lees-Edwards images (gradient axis {}, flow axis {}, period {:g} m) "
+          "are not those of its scenario's domain '{}' (axes {} and {}, period {:g} m)",
+          path, in.shear_gradient(), in.shear_flow(), in.shear_period(), sc.domain_kind,
+          b.shear_gradient(), b.shear_flow(), b.period(b.shear_gradient())));
+    offsets = in.lees_edwards_offsets();  // names the file and the dataset when absent
+  }
   std::vector<SeriesPoint> series;
   Eigen::ArrayXd x, y, z;
   for (std::size_t k = 0; k < in.frames(); ++k) {
     if (in.three_d()) {  // the aggregates of spheres, with z
       in.positions(k, x, y, z);
       BondGeometry bonds = a.bonds;  // Lees-Edwards images at the frame's offset
-      bonds.box3 = scene->box3_at(times[k]);
+      if (sheared) bonds.box3 = scene->box3().with_shear_offset(offsets.at(k));
       series.push_back({times[k], find_aggregates(x, y, z, bonds)});
     } else {
       in.positions(k, x, y);

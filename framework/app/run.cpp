@@ -174,6 +174,11 @@ RunResult run_in(const Scenario& sc, const RunOptions& opt) {
       h.Lx = b.period(0);
       h.Ly = b.walled(1) && std::isfinite(b.hi(1) - b.lo(1)) ? b.hi(1) - b.lo(1) : 0;
       h.Lz = b.period(2);
+      if (b.sheared()) {  // Lees-Edwards images: each frame stores its offset
+        h.shear_gradient = b.shear_gradient();
+        h.shear_flow = b.shear_flow();
+        h.shear_period = b.period(b.shear_gradient());
+      }
     }
     h.scenario_yaml = scenario_yaml;
     h.run_id = run_id;
@@ -297,7 +302,11 @@ RunResult run_in(const Scenario& sc, const RunOptions& opt) {
     const bool last = k == n_samples || plateau_stop;
     const auto step = static_cast<std::int64_t>(steps());
     try {
-      if (k % trajectory_every == 0 || last) writer->append_frame(step, t, scene->state, labels);
+      // With Lees-Edwards images the frame stores the offset its aggregates were found at.
+      if (k % trajectory_every == 0 || last)
+        writer->append_frame(
+            step, t, scene->state, labels,
+            bonds.box3.sheared() ? std::optional(bonds.box3.shear_offset()) : std::nullopt);
       writer->append_observables(step, t, stats);
       writer->commit();
     } catch (const Error& e) {

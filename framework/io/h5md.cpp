@@ -165,6 +165,18 @@ void write_attr_f64(hid_t obj, const char* name, double v) {
   write_attr(obj, name, H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, {}, &v);
 }
 
+// An integer array attribute of `n` values.
+std::vector<int> read_attr_ints(hid_t obj, const char* name, std::size_t n) {
+  const std::string what = fmt::format("reading attribute {}", name);
+  Id a = make(H5Aopen(obj, name, H5P_DEFAULT), what);
+  Id s = make(H5Aget_space(a), what);
+  if (H5Sget_simple_extent_npoints(s) != static_cast<hssize_t>(n))
+    throw H5Failure(fmt::format("attribute {}: expected {} values", name, n));
+  std::vector<int> v(n);
+  check_ok(H5Aread(a, H5T_NATIVE_INT, v.data()), what);
+  return v;
+}
+
 template <class T>
 T read_attr_scalar(hid_t obj, const char* name, hid_t mem_type) {
   const std::string what = fmt::format("reading attribute {}", name);
@@ -428,6 +440,12 @@ struct Series {
 
 const char* const kObservables[] = {"n_p", "n_p2", "n_aggregates", "largest_aggregate"};
 
+// Lees-Edwards images: the box's attributes naming the axes and the gradient's
+// period, and the series of the image offsets (one per particle frame).
+constexpr const char* kShearAxes = "lees_edwards_axes";
+constexpr const char* kShearPeriod = "lees_edwards_period";
+constexpr const char* kShearOffset = "lees_edwards_offset";
+
 // The trajectory's format (/parameters@format_version): 2 stores 3-component
 // vectors, a 3-dimensional box with time-dependent edges and the angular
 // velocities; files without the attribute are of format 1 (2 components, a
@@ -449,8 +467,14 @@ struct TrajectoryWriter::Impl {
   Id file, parameters, committed;
   Series position, velocity, spin, aggregate, edges;
   Series obs[4];
+  Series shear_offset;  // with Lees-Edwards images (sheared)
   std::size_t n = 0;
   int dim = 2;  // the model's (/parameters@model_dimension)
+  bool sheared = false;
+  // A file reopened without Lees-Edwards offsets (also one of a sheared run
+  // written before they were stored) is continued without: offsets given
+  // with its frames are not written.
+  bool drop_offsets = false;
   bool periodic = false, periodic_z = false;
   double Lx = 0, Lz = 0;
   // The file's format: 3 components per vector with angular velocities and
@@ -511,6 +535,7 @@ struct TrajectoryWriter::Impl {
     spin = Series();
     aggregate = Series();
     edges = Series();
+    shear_offset = Series();
     for (auto& s : obs) s = Series();
     committed.reset();
     parameters.reset();
@@ -625,6 +650,18 @@ TrajectoryWriter::TrajectoryWriter(const std::string& path, const TrajectoryHead
         m.box[8] = h.Lz;
         m.edges = Series::create(box, "edges", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, {3, 3});
       }
+      if (h.shear_gradient >= 0) {
+        if (h.dimension != 3 || h.shear_gradient > 2 || h.shear_flow < 0 || h.shear_flow > 2 ||
+            h.shear_flow == h.shear_gradient || !(h.shear_period > 0))
+          throw H5Failure(fmt::format(
+              "Lees-Edwards images need a 3D model, distinct gradient and flow axes among 0, 1, "
+              "2 and a positive period (not {}D, axes {} and {}, period {:g})",
+              h.dimension, h.shear_gradient, h.shear_flow, h.shear_period));
+        const int axes[2] = {h.shear_gradient, h.shear_flow};
+        write_attr(box, kShearAxes, H5T_STD_I32LE, H5T_NATIVE_INT, {2}, axes);
+        write_attr_f64(box, kShearPeriod, h.shear_period);
+        m.sheared = true;
+      }
     }
     m.position = Series::create(all, "position", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, {n, 3});
     m.velocity = Series::create(all, "velocity", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, {n, 3});
@@ -634,6 +671,8 @@ TrajectoryWriter::TrajectoryWriter(const std::string& path, const TrajectoryHead
     Id obs = create_group(m.file, "observables");
     for (int k = 0; k < 4; ++k)
       m.obs[k] = Series::create(obs, kObservables[k], H5T_STD_I64LE, H5T_NATIVE_INT64, {});
+    if (m.sheared)
+      m.shear_offset = Series::create(obs, kShearOffset, H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, {});
     m.parameters = create_group(m.file, "parameters");
     write_string_dataset(m.parameters, "scenario_yaml", h.scenario_yaml);
     write_string_dataset(m.parameters, "version", COAGULUM_VERSION);
@@ -702,6 +741,13 @@ std::unique_ptr<TrajectoryWriter> TrajectoryWriter::reopen(const std::string& pa
       } else if (m->periodic) {
         m->Lx = read_array<double>(box, "edges", H5T_NATIVE_DOUBLE).at(0);
       }
+      if (H5Aexists(box, kShearAxes) > 0) {
+        m->shear_offset = Series::open(obs, kShearOffset, H5T_NATIVE_DOUBLE);
+        if (!m->shear_offset.inner.empty())
+          throw H5Failure(fmt::format("/observables/{}/value: expected [T]", kShearOffset));
+        m->sheared = true;
+      }
+      m->drop_offsets = !m->sheared;
     }
     m->parameters = open_group(m->file, "parameters");
     if (H5Aexists(m->parameters, "model_dimension") > 0)
@@ -730,6 +776,7 @@ std::unique_ptr<TrajectoryWriter> TrajectoryWriter::reopen(const std::string& pa
     for (auto* s : {&m->position, &m->velocity, &m->aggregate}) s->truncate(frames);
     if (m->has_spin) m->spin.truncate(frames);
     if (m->has_edges) m->edges.truncate(frames);
+    if (m->sheared) m->shear_offset.truncate(frames);
     for (auto& s : m->obs) s.truncate(samples);
     m->write_counts(samples, frames);
     // The counts live in /parameters/committed now (attributes cannot change
@@ -763,7 +810,8 @@ TrajectoryWriter::~TrajectoryWriter() {
 }
 
 void TrajectoryWriter::append_frame(std::int64_t step, double t, const State& s,
-                                    const std::vector<int>& labels) {
+                                    const std::vector<int>& labels,
+                                    std::optional<double> shear_offset) {
   guarded("appending a frame", [&] {
     Impl& m = *impl_;
     if (s.size() != m.n || labels.size() != m.n)
@@ -772,6 +820,12 @@ void TrajectoryWriter::append_frame(std::int64_t step, double t, const State& s,
     if (s.dim != m.dim)
       throw H5Failure(
           fmt::format("a frame of a {}D state in a trajectory of a {}D model", s.dim, m.dim));
+    if (m.sheared && !shear_offset)
+      throw H5Failure("a frame of a trajectory with Lees-Edwards images needs its image offset");
+    if (!m.sheared && shear_offset && !m.drop_offsets)
+      throw H5Failure("an image offset for a trajectory without Lees-Edwards images");
+    if (shear_offset && !std::isfinite(*shear_offset))
+      throw H5Failure(fmt::format("an image offset that is not finite ({})", *shear_offset));
     const hsize_t k = pending_frames_;
     const std::size_t c = static_cast<std::size_t>(m.components);
     const bool three = m.dim == 3;
@@ -811,6 +865,7 @@ void TrajectoryWriter::append_frame(std::int64_t step, double t, const State& s,
     }
     m.aggregate.append(k, step, t, labels.data());
     if (m.has_edges) m.edges.append(k, step, t, m.box);
+    if (m.sheared) m.shear_offset.append(k, step, t, &*shear_offset);
     ++pending_frames_;
   });
 }
@@ -858,6 +913,8 @@ struct TrajectoryReader::Impl {
   Id file;
   Series position, velocity, spin, aggregate;
   Series obs[4];
+  Series shear_offset;
+  bool has_shear_offset = false;
   std::size_t components = 2;  // of each stored vector
 };
 
@@ -919,6 +976,27 @@ TrajectoryReader::TrajectoryReader(const std::string& path)
           Ly_ = e[1];
         }
       }
+      if (H5Aexists(box, kShearAxes) > 0) {
+        const auto a = read_attr_ints(box, kShearAxes, 2);
+        const double period = H5Aexists(box, kShearPeriod) > 0
+                                  ? read_attr_scalar<double>(box, kShearPeriod, H5T_NATIVE_DOUBLE)
+                                  : 0.0;
+        if (a[0] < 0 || a[0] > 2 || a[1] < 0 || a[1] > 2 || a[0] == a[1] || !(period > 0))
+          throw H5Failure(fmt::format(
+              "/particles/all/box@{} = [{}, {}], @{} = {:g}: expected distinct axes among 0, 1, "
+              "2 and a positive period",
+              kShearAxes, a[0], a[1], kShearPeriod, period));
+        shear_gradient_ = a[0];
+        shear_flow_ = a[1];
+        shear_period_ = period;
+      }
+    }
+    if (exists(obs, kShearOffset)) {
+      m.shear_offset = Series::open(obs, kShearOffset, H5T_NATIVE_DOUBLE);
+      if (!m.shear_offset.inner.empty())
+        throw H5Failure(fmt::format("/observables/{}/value: expected [T]", kShearOffset));
+      m.has_shear_offset = true;
+      frames = std::min(frames, m.shear_offset.length());
     }
     hsize_t samples = m.obs[0].length();
     for (auto& s : m.obs) samples = std::min(samples, s.length());
@@ -1001,6 +1079,16 @@ std::vector<std::int64_t> TrajectoryReader::frame_steps() const {
 std::vector<double> TrajectoryReader::frame_times() const {
   return reading(path_, [&] {
     return impl_->position.read_1d<double>(impl_->position.time, H5T_NATIVE_DOUBLE, frames_);
+  });
+}
+std::vector<double> TrajectoryReader::lees_edwards_offsets() const {
+  if (!impl_->has_shear_offset)
+    throw Error(fmt::format(
+        "{}: /observables/{}: no such dataset (the Lees-Edwards image offset of each frame)", path_,
+        kShearOffset));
+  return reading(path_, [&] {
+    return impl_->shear_offset.read_1d<double>(impl_->shear_offset.value, H5T_NATIVE_DOUBLE,
+                                               frames_);
   });
 }
 std::vector<std::int64_t> TrajectoryReader::observable_steps() const {

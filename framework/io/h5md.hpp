@@ -8,7 +8,10 @@
 //     creator                  attrs name = "coagulum", version
 //     modules/units            attrs version = [1, 0], system = "SI" (every value in SI units)
 //   /particles/all/box         attrs dimension = 3, boundary = [periodic|none, none, none]
-//                              (2D), [periodic|none, none, periodic|none] (3D)
+//                              (2D), [periodic|none, none, periodic|none] (3D);
+//                              with Lees-Edwards images (lees_edwards_3d) also
+//                              lees_edwards_axes int32 [2] = [gradient, flow] = [1, 0]
+//                              and lees_edwards_period float64 = H (the gradient's period)
 //     edges                    step, time, value float64 [T, 3, 3]: the box vectors as rows,
 //                              diag(L, L/2, 2 R_p) in a 2D shear cell, diag(L, H, W) in a
 //                              3D one (absent in free space)
@@ -20,6 +23,10 @@
 //   /particles/all/aggregate   step, time, value int32 [T, N] (component id per particle)
 //   /observables/{n_p, n_p2, n_aggregates, largest_aggregate}
 //                              step, time, value int64 [T]
+//   /observables/lees_edwards_offset  step, time, value float64 [T]: with Lees-Edwards
+//                              images only, one per particle frame (its step and time):
+//                              the offset Delta (m) along the flow axis of the image one
+//                              period up the gradient axis (at y + H: x + Delta)
 //   /parameters                scenario_yaml (the resolved scenario), version (strings);
 //                              committed int64 [2]: how many observable samples and
 //                              particle frames are complete on disk (files of
@@ -46,6 +53,7 @@
 #include <Eigen/Core>
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -67,6 +75,12 @@ struct TrajectoryHeader {
   // thickness of the slab that the discs (as spheres of radius R_p about
   // z = 0) fill, not a period; in 3D the period W of a periodic z.
   double Lz = 0;
+  // Lees-Edwards images (a sheared 3D box, Box3::with_shear): across the
+  // faces normal to axis shear_gradient (of period shear_period) the images
+  // are offset along axis shear_flow by the offset each frame is given.
+  // shear_gradient < 0: no images (nothing of them is written).
+  int shear_gradient = -1, shear_flow = -1;
+  double shear_period = 0;
   std::string scenario_yaml;
   std::string author = "unknown";
   std::string run_id;  // written as /parameters@run_id when not empty
@@ -89,8 +103,11 @@ class TrajectoryWriter {
   TrajectoryWriter& operator=(const TrajectoryWriter&) = delete;
 
   // One particle frame: positions, velocities, spins, component ids
-  // (labels.size() == N); the state's dimension must be the file's.
-  void append_frame(std::int64_t step, double t, const State& s, const std::vector<int>& labels);
+  // (labels.size() == N); the state's dimension must be the file's. A file
+  // with Lees-Edwards images takes the frame's image offset (m) with it, and
+  // only such a file takes one.
+  void append_frame(std::int64_t step, double t, const State& s, const std::vector<int>& labels,
+                    std::optional<double> shear_offset = std::nullopt);
   // One sample of the observables.
   void append_observables(std::int64_t step, double t, const ClusterStats& c);
   // Makes everything appended so far durable: flushes, then records the counts.
@@ -145,6 +162,18 @@ class TrajectoryReader {
 
   std::vector<std::int64_t> frame_steps() const;
   std::vector<double> frame_times() const;
+  // Lees-Edwards images (/particles/all/box@lees_edwards_axes): the gradient
+  // and flow axes (1 and 0: y and x; -1 without images) and the gradient's
+  // period H.
+  bool lees_edwards() const { return shear_gradient_ >= 0; }
+  int shear_gradient() const { return shear_gradient_; }
+  int shear_flow() const { return shear_flow_; }
+  double shear_period() const { return shear_period_; }
+  // The image offset of every frame (/observables/lees_edwards_offset/value,
+  // m): the image one period up the gradient axis is displaced by it along
+  // the flow axis. Throws an Error naming the file and the dataset when the
+  // file has no offsets.
+  std::vector<double> lees_edwards_offsets() const;
   void positions(std::size_t frame, Eigen::ArrayXd& x, Eigen::ArrayXd& y) const;
   void velocities(std::size_t frame, Eigen::ArrayXd& vx, Eigen::ArrayXd& vy) const;
   // With the z components: real in 3D, 0 in a 2D file (also of format 1).
@@ -176,6 +205,8 @@ class TrajectoryReader {
   int format_version_ = 1, model_dimension_ = 2;
   bool periodic_x_ = false, periodic_z_ = false, has_spins_ = false;
   double Lx_ = 0, Ly_ = 0, Lz_ = 0;
+  int shear_gradient_ = -1, shear_flow_ = -1;
+  double shear_period_ = 0;
 };
 
 // Everything a run needs to continue exactly where it stopped.
