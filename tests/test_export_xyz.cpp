@@ -123,8 +123,15 @@ TEST_CASE("export_xyz --wrap folds a Lees-Edwards run with the file's offset or 
   REQUIRE_MESSAGE(r.status == 0, r.out);
   r = checker(fmt::format("check '{}' '{}'", dir.sub("plain.xyz"), traj));
   CHECK_MESSAGE(r.status == 0, r.out);
+  // The run's file holds its offsets: --wrap takes them.
+  r = exporter(fmt::format("'{}' -o '{}' --wrap", traj, dir.sub("wrapped.xyz")));
+  REQUIRE_MESSAGE(r.status == 0, r.out);
+  CHECK(r.out.find("fmod(G H t, L)") == std::string::npos);
+  r = checker(fmt::format("check '{}' '{}' --wrap", dir.sub("wrapped.xyz"), traj));
+  CHECK_MESSAGE(r.status == 0, r.out);
 
-  // No offset in the file: computed as fmod(G H t, L), and said so.
+  // No offset in the file (a copy without them): computed as fmod(G H t, L),
+  // and said so.
   const std::string moved = dir.sub("moved.h5"), moved_xyz = dir.sub("moved.xyz");
   r = checker(fmt::format("displace '{}' '{}'", traj, moved));
   REQUIRE_MESSAGE(r.status == 0, r.out);

@@ -219,7 +219,7 @@ State read_initial_configuration(const Scenario& sc, const Scene& scene) {
                                r.model_dimension(), sc.domain_kind, dim));
       if (three) {
         const Box3 b = d.box3();
-        const double H = b.walled(1) ? b.hi(1) - b.lo(1) : 0;
+        const double H = b.walled(1) ? b.hi(1) - b.lo(1) : b.periodic(1) ? b.period(1) : 0;
         auto text = [](bool px, bool pz, double L, double h, double W) {
           if (!px && !pz) return std::string("unbounded");
           return fmt::format("{:.9g} x {:.9g} x {:.9g} m, periodic in {}", L, h, W,

@@ -165,14 +165,17 @@ RunResult run_in(const Scenario& sc, const RunOptions& opt) {
     h.Lx = scene->domain().Lx();
     h.Ly = h.periodic_x && h.Lx > 0 ? scene->domain().area() / h.Lx : 0;
     h.Lz = 2 * sc.medium.R_p;  // the box's z edge: the slab the discs of a 2D run fill
-    // A 3D run: the box's edges L, H, W (0 along an open axis).
+    // A 3D run: the box's edges L, H, W (0 along an open axis; H across the
+    // sliding images of a Lees-Edwards box, whose y boundary stays "none").
     if (scene->dimension() == 3) {
       const Box3& b = scene->box3();
       h.dimension = 3;
       h.periodic_x = b.periodic(0);
       h.periodic_z = b.periodic(2);
       h.Lx = b.period(0);
-      h.Ly = b.walled(1) && std::isfinite(b.hi(1) - b.lo(1)) ? b.hi(1) - b.lo(1) : 0;
+      h.Ly = b.walled(1) && std::isfinite(b.hi(1) - b.lo(1)) ? b.hi(1) - b.lo(1)
+             : b.periodic(1)                                 ? b.period(1)
+                                                             : 0;
       h.Lz = b.period(2);
       if (b.sheared()) {  // Lees-Edwards images: each frame stores its offset
         h.shear_gradient = b.shear_gradient();

@@ -272,6 +272,10 @@ def displace(a):
         if le:
             G, H = float(d["G"]), float(d["H"])
             offsets = np.array([math.fmod(G * H * tk, L) for tk in t])
+            # The run's own offsets go: without --offset-dataset the copy has
+            # none (the exporter must compute them), with it others.
+            if "observables/lees_edwards_offset" in f:
+                del f["observables/lees_edwards_offset"]
             if a.offset_dataset:
                 # Not what the scenario gives: the exporter must read these.
                 offsets = np.mod(offsets + 0.37 * L, L)
