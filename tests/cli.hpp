@@ -15,9 +15,9 @@ struct Cli {
   std::string out;  // stdout and stderr
 };
 
-inline Cli cli(const std::string& args) {
-  const std::string cmd =
-      fmt::format("cd '{}' && '{}' {} 2>&1", COAGULUM_SOURCE_DIR, COAGULUM_EXE, args);
+// A shell command run from the source tree, its output collected.
+inline Cli shell(const std::string& command) {
+  const std::string cmd = fmt::format("cd '{}' && {} 2>&1", COAGULUM_SOURCE_DIR, command);
   Cli r;
   FILE* p = popen(cmd.c_str(), "r");
   REQUIRE(p != nullptr);
@@ -26,6 +26,10 @@ inline Cli cli(const std::string& args) {
   const int st = pclose(p);
   if (WIFEXITED(st)) r.status = WEXITSTATUS(st);
   return r;
+}
+
+inline Cli cli(const std::string& args) {
+  return shell(fmt::format("'{}' {}", COAGULUM_EXE, args));
 }
 
 }  // namespace coagulum::test

@@ -16,9 +16,7 @@
 // not the scenario's: computing them would fail the check).
 #include <doctest/doctest.h>
 #include <fmt/format.h>
-#include <sys/wait.h>
 
-#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -26,6 +24,7 @@
 
 #include "framework/app/run.hpp"
 #include "framework/config/scenario.hpp"
+#include "tests/cli.hpp"
 #include "tests/run_support.hpp"
 #include "tests/support.hpp"
 
@@ -33,27 +32,14 @@ using namespace coagulum;
 
 namespace {
 
-struct Shell {
-  int status = -1;
-  std::string out;  // stdout and stderr
-};
+using Shell = test::Cli;
 
-// A command run from the source tree, its output collected.
-Shell shell(const std::string& command) {
-  const std::string cmd =
-      fmt::format("cd '{}' && PYTHONWARNINGS=ignore {} 2>&1", COAGULUM_SOURCE_DIR, command);
-  Shell r;
-  FILE* p = popen(cmd.c_str(), "r");
-  REQUIRE(p != nullptr);
-  char buf[4096];
-  for (std::size_t n; (n = std::fread(buf, 1, sizeof buf, p)) > 0;) r.out.append(buf, n);
-  const int st = pclose(p);
-  if (WIFEXITED(st)) r.status = WEXITSTATUS(st);
-  return r;
+Shell exporter(const std::string& args) {
+  return test::shell("PYTHONWARNINGS=ignore scripts/export_xyz " + args);
 }
-
-Shell exporter(const std::string& args) { return shell("scripts/export_xyz " + args); }
-Shell checker(const std::string& args) { return shell("tests/export/check_xyz.py " + args); }
+Shell checker(const std::string& args) {
+  return test::shell("PYTHONWARNINGS=ignore tests/export/check_xyz.py " + args);
+}
 
 std::string slurp(const std::string& path) {
   std::ifstream in(path);
