@@ -233,7 +233,8 @@ std::vector<Vec3> sequential_addition(const Box3& box, std::size_t n, double d, 
     origin[u] = box.periodic(k) ? 0.0 : box.lo(k);
     extent[u] = box.periodic(k) ? box.period(k) : box.hi(k) - box.lo(k);
     cells[u] = std::max(1L, static_cast<long>(std::floor(extent[u] / d)));
-    // no more cells than spheres along all axes together keeps the grid small
+    // at most about 8 n cells in all (a very dilute box coarsened along its
+    // last axis): the grid stays small, every cell at least d wide
     while (static_cast<double>(cells[0]) * static_cast<double>(cells[1]) *
                static_cast<double>(cells[2]) >
            8.0 * static_cast<double>(n) + 64)
@@ -295,8 +296,8 @@ std::vector<Vec3> sequential_addition(const Box3& box, std::size_t n, double d, 
     std::sort(near.begin(), near.end());
     near.erase(std::unique(near.begin(), near.end()), near.end());
     bool clear = true;
-    for (std::size_t g : near) {
-      for (std::uint32_t j : grid[g]) {
+    for (std::size_t cell : near) {
+      for (std::uint32_t j : grid[cell]) {
         const Vec3 s = box.separation(p, kept[j]);
         if (s[0] * s[0] + s[1] * s[1] + s[2] * s[2] < d2) {
           clear = false;
