@@ -11,29 +11,12 @@ with the frame's step and time. MDAnalysis reads every series of /observables
 into Timestep.data by frame index, so ts.data["lees_edwards_offset"] is the
 offset of frame ts.frame.
 """
-import sys
-import warnings
+# MDAnalysis (its warnings silenced), the command line, the failures: common.py
+from common import H5MDReader, atoms, check, finish, frames, path
 
-warnings.simplefilter("ignore")  # MDAnalysis' own deprecation warnings
-
-import h5py
-import numpy as np
-import yaml
-
-try:
-    from MDAnalysis.coordinates.H5MD import H5MDReader
-except ImportError as e:
-    sys.exit(f"MDAnalysis is not installed for /usr/bin/python3 ({e}): run scripts/setup "
-             "(it installs Debian's python3-mdanalysis)")
-
-path, atoms, frames = sys.argv[1], int(sys.argv[2]), int(sys.argv[3])
-failures = []
-
-
-def check(ok, what):
-    if not ok:
-        failures.append(what)
-
+import h5py  # noqa: E402
+import numpy as np  # noqa: E402
+import yaml  # noqa: E402
 
 with h5py.File(path, "r") as f:
     box = f["particles/all/box"]
@@ -68,6 +51,5 @@ for k in range(frames):
           f"the file holds {offset[k]}")
 r.close()
 
-if failures:
-    sys.exit("\n".join(failures))
+finish()
 print(f"MDAnalysis read {atoms} atoms in {frames} frames of {path} with their offsets")

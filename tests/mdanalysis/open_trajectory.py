@@ -14,30 +14,12 @@ multiplies by 1e10 for Angstrom). Its default, convert_units=True, must fail
 for the want of unit attributes only (ValueError), not for a unit it cannot
 read (RuntimeError) or a box it refuses.
 """
-import sys
-import warnings
+# MDAnalysis (its warnings silenced), the command line, the failures: common.py
+from common import H5MDReader, atoms, check, failures, finish, frames, mda, path
 
-warnings.simplefilter("ignore")  # MDAnalysis' own deprecation warnings
-
-import h5py
-import numpy as np
-import yaml
-
-try:
-    import MDAnalysis as mda
-    from MDAnalysis.coordinates.H5MD import H5MDReader
-except ImportError as e:
-    sys.exit(f"MDAnalysis is not installed for /usr/bin/python3 ({e}): run scripts/setup "
-             "(it installs Debian's python3-mdanalysis)")
-
-path, atoms, frames = sys.argv[1], int(sys.argv[2]), int(sys.argv[3])
-failures = []
-
-
-def check(ok, what):
-    if not ok:
-        failures.append(what)
-
+import h5py  # noqa: E402
+import numpy as np  # noqa: E402
+import yaml  # noqa: E402
 
 with h5py.File(path, "r") as f:
     pos = f["particles/all/position/value"][()]
@@ -99,6 +81,5 @@ except ValueError:
 except Exception as e:  # noqa: BLE001 -- anything else means the file is not as documented
     failures.append(f"convert_units=True: {type(e).__name__}: {e}")
 
-if failures:
-    sys.exit("\n".join(failures))
+finish()
 print(f"MDAnalysis read {atoms} atoms in {frames} frames of {path}")
