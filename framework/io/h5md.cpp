@@ -445,6 +445,10 @@ const char* const kObservables[] = {"n_p", "n_p2", "n_aggregates", "largest_aggr
 constexpr const char* kShearAxes = "lees_edwards_axes";
 constexpr const char* kShearPeriod = "lees_edwards_period";
 constexpr const char* kShearOffset = "lees_edwards_offset";
+// Distinct gradient and flow axes among 0, 1, 2 and a positive period.
+bool valid_shear(int gradient, int flow, double period) {
+  return gradient >= 0 && gradient <= 2 && flow >= 0 && flow <= 2 && flow != gradient && period > 0;
+}
 
 // The trajectory's format (/parameters@format_version): 2 stores 3-component
 // vectors, a 3-dimensional box with time-dependent edges and the angular
@@ -651,8 +655,7 @@ TrajectoryWriter::TrajectoryWriter(const std::string& path, const TrajectoryHead
         m.edges = Series::create(box, "edges", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, {3, 3});
       }
       if (h.shear_gradient >= 0) {
-        if (h.dimension != 3 || h.shear_gradient > 2 || h.shear_flow < 0 || h.shear_flow > 2 ||
-            h.shear_flow == h.shear_gradient || !(h.shear_period > 0))
+        if (h.dimension != 3 || !valid_shear(h.shear_gradient, h.shear_flow, h.shear_period))
           throw H5Failure(fmt::format(
               "Lees-Edwards images need a 3D model, distinct gradient and flow axes among 0, 1, "
               "2 and a positive period (not {}D, axes {} and {}, period {:g})",
@@ -981,7 +984,7 @@ TrajectoryReader::TrajectoryReader(const std::string& path)
         const double period = H5Aexists(box, kShearPeriod) > 0
                                   ? read_attr_scalar<double>(box, kShearPeriod, H5T_NATIVE_DOUBLE)
                                   : 0.0;
-        if (a[0] < 0 || a[0] > 2 || a[1] < 0 || a[1] > 2 || a[0] == a[1] || !(period > 0))
+        if (!valid_shear(a[0], a[1], period))
           throw H5Failure(fmt::format(
               "/particles/all/box@{} = [{}, {}], @{} = {:g}: expected distinct axes among 0, 1, "
               "2 and a positive period",
