@@ -18,9 +18,18 @@
 // integrator's step counter, restored from a checkpoint) and the particle.
 // The noise belongs to the drag the scene has: without fluid_torque (c_w = 0)
 // the spin receives none. drag: explicit cannot take noise.
+//
+// refine: R > 0 lets the step follow the state (StepGuard::level): each step
+// of dt is taken as steps of dt / 2^k, k <= R, as fine as the stiffest pair
+// or wall gap the state can reach within it asks for (dt omega <=
+// max_dt_omega). The levels nest on the grid of dt, so every step of dt, and
+// every sample, is landed on exactly; the choice depends on the state alone,
+// so a restored run steps as the uninterrupted one.
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <array>
+#include <bit>
 #include <cmath>
 
 #include "framework/api/domain.hpp"
@@ -44,8 +53,10 @@ class Verlet final : public Integrator {
       : dt_(p["dt"]),
         m_(m.mass()),
         I_(m.inertia()),
-        exact_drag_(p.str("drag") == "exact"),
-        guard_("verlet", dt_, p["max_dt_omega"], 2.0, !exact_drag_) {}
+        exact_drag_(p.str("drag") != "explicit"),
+        gjf_(p.str("drag") == "gjf"),
+        refine_(static_cast<int>(p["refine"])),
+        guard_("verlet", dt_, p["max_dt_omega"], 2.0, !exact_drag_, refine_) {}
 
   void advance_to(Scene& scene, double t_target) override {
     State& s = scene.state;
@@ -66,35 +77,52 @@ class Verlet final : public Integrator {
                       "dt = {:.3g} s, more than the 1e15 a run can take",
                       t_target, t0, steps, dt_));
     const auto n = std::max<long long>(1, static_cast<long long>(steps));
+    if (refine_ == 0) {
+      for (long long k = 1; k <= n; ++k) {
+        const bool last = k == n;
+        step(scene, last ? t_target : t0 + static_cast<double>(k) * dt_, last);
+        guard_.check(scene);
+      }
+      return;
+    }
+    // A restored run's saved forces carry no approach: one evaluation at the
+    // state gives it (the same the uninterrupted run's last one gave).
+    if (!f_.approach.valid) {
+      Forces probe;
+      scene.compute(s, scene.history.data(), probe, nullptr);
+      f_.approach = probe.approach;
+    }
+    motion_valid_ = false;  // the state may have been set from outside since
+    // Each step of dt as 2^refine ticks; a step of level k takes 2^(refine-k)
+    // of them and starts on a multiple of that.
+    const std::int64_t ticks = std::int64_t{1} << refine_;
     for (long long k = 1; k <= n; ++k) {
       const bool last = k == n;
-      const double t_new = last ? t_target : t0 + static_cast<double>(k) * dt_;
-      const double dt = t_new - s.t;
-      const double h = 0.5 * dt;
-      kick(s, h);
-      if (exact_drag_) {
-        drift(s, h);
-        relax(scene, dt, steps_);
-        drift(s, h);
-      } else {
-        drift(s, dt);
+      const double t_begin = s.t, t_end = last ? t_target : t0 + static_cast<double>(k) * dt_;
+      for (std::int64_t pos = 0; pos < ticks;) {
+        const int coarsest =
+            pos == 0 ? 0 : refine_ - std::countr_zero(static_cast<std::uint64_t>(pos));
+        // drag: gjf measures the motion in its last pass; the others here.
+        if (!gjf_ || !motion_valid_) motion_ = ode::measure_motion(scene);
+        const int lv = guard_.level(scene, f_.approach, motion_, coarsest);
+        pos += ticks >> lv;
+        ++level_steps_[static_cast<std::size_t>(lv)];
+        step(scene,
+             pos == ticks ? t_end
+                          : t_begin + (t_end - t_begin) * static_cast<double>(pos) /
+                                          static_cast<double>(ticks),
+             last && pos == ticks);
       }
-      for (std::size_t k = 0; k < rate_.size(); ++k) scene.history[k] += dt * rate_[k];
-      s.t = t_new;
-      scene.end_step();
-      rate_.resize(scene.history.size());
-      scene.compute(s, scene.history.data(), f_, rate_.data());
-      kick(s, h);
-      // Non-finite values persist once they appear: checking every 64 steps
-      // and at the end catches them as surely as every step, for less.
-      if ((steps_ % 64 == 63 || last) && !std::isfinite(state_sum(s)))
-        throw Error("verlet: the state became non-finite at t = " + std::to_string(s.t) +
-                    " s; the step dt is beyond the stability limit of this scene");
-      guard_.check(scene);
-      ++steps_;
     }
   }
   std::uint64_t steps() const override { return steps_; }
+  std::string step_report() const override {
+    if (refine_ == 0) return {};
+    std::string r = "steps by level (dt / 2^k):";
+    for (int k = 0; k <= refine_; ++k)
+      r += fmt::format(" {}: {}", k, level_steps_[static_cast<std::size_t>(k)]);
+    return r + fmt::format("; largest dt omega met {:.3g}", guard_.worst_dt_omega());
+  }
   std::string noise_refusal() const override {
     return exact_drag_ ? std::string()
                        : "drag: explicit has no stochastic step; set integrator.drag: exact";
@@ -142,6 +170,217 @@ class Verlet final : public Integrator {
   }
 
  private:
+  // One step from the state's time to t_new (last: the end of advance_to).
+  void step(Scene& scene, double t_new, bool last) {
+    if (gjf_) {
+      if (scene.thermal())
+        step_gjf<true>(scene, t_new, last);
+      else
+        step_gjf<false>(scene, t_new, last);
+      return;
+    }
+    State& s = scene.state;
+    const double dt = t_new - s.t;
+    const double h = 0.5 * dt;
+    kick(s, h);
+    if (exact_drag_) {
+      drift(s, h);
+      relax(scene, dt, steps_);
+      drift(s, h);
+    } else {
+      drift(s, dt);
+    }
+    for (std::size_t k = 0; k < rate_.size(); ++k) scene.history[k] += dt * rate_[k];
+    s.t = t_new;
+    scene.end_step();
+    rate_.resize(scene.history.size());
+    scene.compute(s, scene.history.data(), f_, rate_.data());
+    kick(s, h);
+    finish(s, last);
+  }
+  void finish(const State& s, bool last) {
+    // Non-finite values persist once they appear: checking every 64 steps
+    // and at the end catches them as surely as every step, for less.
+    if ((steps_ % 64 == 63 || last) && !std::isfinite(state_sum(s)))
+      throw Error("verlet: the state became non-finite at t = " + std::to_string(s.t) +
+                  " s; the step dt is beyond the stability limit of this scene");
+    ++steps_;
+  }
+  // The coefficients of one degree of freedom of mass M under the linear drag
+  // c towards the flow, for a step dt (drag: gjf): with g = c dt / 2M,
+  // b = 1 / (1 + g), a = (1 - g) / (1 + g), and the noise's standard
+  // deviation sqrt(2 c kT dt).
+  struct Gjf {
+    double a, b, sigma;
+    // The products the loops use, so that they divide nothing.
+    double q_v, q_F, q_b, v_F, v_b, inv_dt, h_F;
+    Gjf(double c, double M, double dt, double kT) {
+      const double g = c * dt / (2 * M);
+      b = 1 / (1 + g);
+      a = (1 - g) * b;
+      sigma = std::sqrt(2 * c * kT * dt);
+      q_v = b * dt;
+      q_F = b * dt * dt / (2 * M);
+      q_b = b * dt / (2 * M) * sigma;
+      v_F = a * dt / (2 * M);
+      v_b = b / M * sigma;
+      inv_dt = 1 / dt;
+      h_F = dt / (2 * M);
+    }
+    // The first half: from v and the force F (the flow's drag c u included)
+    // at the start, and the step's standard normal xi, the displacement
+    // (returned), the velocity over the step (into v, what the next
+    // evaluation sees) and the part of the new velocity known now (vp).
+    double first(double& v, double F, double xi, double& vp) const {
+      const double dq = q_v * v + q_F * F + q_b * xi;
+      vp = a * v + v_F * F + v_b * xi;
+      v = dq * inv_dt;
+      return dq;
+    }
+    // The second: the new velocity from vp and the force at the end.
+    double second(double vp, double F) const { return vp + h_F * F; }
+  };
+  // One step of drag: gjf (Gronbech-Jensen and Farago, Mol. Phys. 111, 983
+  // (2013)): velocity Verlet with the linear drag towards the flow inside
+  // it, m dv = (F + c u(q) - c v) dt + beta, so that for any dt / tau a
+  // constant force gives the exact drift F / c and a free particle the exact
+  // diffusion and velocity variance kT / m (the BAOAB splitting of drag:
+  // exact drifts (dt / 2 tau) coth(dt / 2 tau) times too fast: 23 % at
+  // dt = 1e-9 s, tau = 5.8e-10 s). The flow's drag c u(q) is a force of the
+  // position; the spin's is c_w w_F. Velocity-dependent forces see the
+  // velocity over the step, (q_{n+1} - q_n) / dt.
+  template <bool Thermal>
+  void step_gjf(Scene& scene, double t_new, bool last) {
+    State& s = scene.state;
+    const double dt = t_new - s.t;
+    const Scene::LinearDrag d = scene.linear_drag();
+    const ThermalNoise* noise = scene.thermal();
+    if constexpr (Thermal)
+      if (!(d.c_v > 0))
+        throw Error(
+            "verlet: thermal noise needs the translational drag (stokes_drag) it belongs to");
+    const double kT = Thermal ? noise->kT() : 0.0;
+    const Gjf tr(d.c_v, m_, dt, kT), ro(d.c_w, I_, dt, kT);
+    const Domain& dom = scene.domain();
+    const double w_F = dom.fluid_rotation();
+    double u0 = 0;
+    const bool linear = dom.linear_shear_flow(u0);
+    const double G = dom.shear_rate();
+    const std::size_t n = s.size();
+    const bool three = s.three_d();
+    const int width = three ? 6 : 3;
+    // The flow's drag at each particle (the non-linear flows only; a linear
+    // one is computed in the loops).
+    if (!linear) {
+      ux_.resize(n);
+      uy_.resize(n);
+      for (std::size_t i = 0; i < n; ++i) dom.fluid_velocity(s.x[i], s.y[i], ux_[i], uy_[i]);
+    }
+    // The noise of the step, component-major (width x n), or none.
+    if constexpr (Thermal) {
+      xi_.resize(static_cast<std::size_t>(width) * n);
+      const std::uint64_t step = steps_;
+#pragma omp parallel for schedule(static) if (kParallel <= n)
+      for (std::size_t i = 0; i < n; ++i) {
+        double xi[6];
+        noise->normals(step, static_cast<std::uint32_t>(i), xi, width);
+        for (int k = 0; k < width; ++k) xi_[static_cast<std::size_t>(k) * n + i] = xi[k];
+      }
+    }
+    vp_.resize(static_cast<std::size_t>(width) * n);
+    double* x = s.x.data();
+    double* y = s.y.data();
+    double* vx = s.vx.data();
+    double* vy = s.vy.data();
+    double* w = s.omega.data();
+    double* vp = vp_.data();
+    const double* fx = f_.fx.data();
+    const double* fy = f_.fy.data();
+    const double* tq = f_.torque.data();
+    const double* ux = linear ? nullptr : ux_.data();
+    const double* uy = linear ? nullptr : uy_.data();
+    const double* xi = Thermal ? xi_.data() : nullptr;
+    const double cv = d.c_v, w_drag = d.c_w * w_F;
+    // The noise of component k of particle i (0 without noise).
+    auto noise_of = [&](int k, std::size_t i) {
+      if constexpr (Thermal)
+        return xi[static_cast<std::size_t>(k) * n + i];
+      else
+        return 0.0;
+    };
+    // The first half, every component of a particle in one pass (the flow
+    // along x at the old y); vp component-major.
+#pragma omp parallel for schedule(static) if (kParallel <= n)
+    for (std::size_t i = 0; i < n; ++i) {
+      const double fu = ux ? ux[i] : G * y[i] + u0, fv = uy ? uy[i] : 0.0;
+      x[i] += tr.first(vx[i], fx[i] + cv * fu, noise_of(0, i), vp[i]);
+      y[i] += tr.first(vy[i], fy[i] + cv * fv, noise_of(1, i), vp[n + i]);
+      ro.first(w[i], tq[i] + w_drag, noise_of(2, i), vp[2 * n + i]);
+    }
+    if (three) {
+      // The flow has no z component and rotates about z alone.
+      double* z = s.z.data();
+      double* vz = s.vz.data();
+      double* wx = s.omega_x.data();
+      double* wy = s.omega_y.data();
+      const double* fz = f_.fz.data();
+      const double* tqx = f_.torque_x.data();
+      const double* tqy = f_.torque_y.data();
+#pragma omp parallel for schedule(static) if (kParallel <= n)
+      for (std::size_t i = 0; i < n; ++i) {
+        z[i] += tr.first(vz[i], fz[i], noise_of(3, i), vp[3 * n + i]);
+        ro.first(wx[i], tqx[i], noise_of(4, i), vp[4 * n + i]);
+        ro.first(wy[i], tqy[i], noise_of(5, i), vp[5 * n + i]);
+      }
+    }
+    for (std::size_t k = 0; k < rate_.size(); ++k) scene.history[k] += dt * rate_[k];
+    s.t = t_new;
+    scene.end_step();
+    rate_.resize(scene.history.size());
+    scene.compute(s, scene.history.data(), f_, rate_.data());
+    fx = f_.fx.data();
+    fy = f_.fy.data();
+    tq = f_.torque.data();
+    if (!linear)
+      for (std::size_t i = 0; i < n; ++i) dom.fluid_velocity(x[i], y[i], ux_[i], uy_[i]);
+    // The second half, and the motion the next step's level reads.
+    double v2 = 0, y_lo = std::numeric_limits<double>::infinity(), y_hi = -y_lo;
+#pragma omp parallel for schedule(static) if (kParallel <= n) reduction(max         \
+                                                                        : v2, y_hi) \
+    reduction(min                                                                   \
+              : y_lo)
+    for (std::size_t i = 0; i < n; ++i) {
+      const double fu = ux ? ux[i] : G * y[i] + u0, fv = uy ? uy[i] : 0.0;
+      vx[i] = tr.second(vp[i], fx[i] + cv * fu);
+      vy[i] = tr.second(vp[n + i], fy[i] + cv * fv);
+      w[i] = ro.second(vp[2 * n + i], tq[i] + w_drag);
+      const double ax = vx[i] - fu, ay = vy[i] - fv;
+      v2 = std::max(v2, ax * ax + ay * ay);
+      y_lo = std::min(y_lo, y[i]);
+      y_hi = std::max(y_hi, y[i]);
+    }
+    if (three) {
+      double* vz = s.vz.data();
+      double* wx = s.omega_x.data();
+      double* wy = s.omega_y.data();
+      const double* fz = f_.fz.data();
+      const double* tqx = f_.torque_x.data();
+      const double* tqy = f_.torque_y.data();
+      double vz2 = 0;
+#pragma omp parallel for schedule(static) if (kParallel <= n) reduction(max : vz2)
+      for (std::size_t i = 0; i < n; ++i) {
+        vz[i] = tr.second(vp[3 * n + i], fz[i]);
+        wx[i] = ro.second(vp[4 * n + i], tqx[i]);
+        wy[i] = ro.second(vp[5 * n + i], tqy[i]);
+        vz2 = std::max(vz2, vz[i] * vz[i]);
+      }
+      // A bound on |v - u| in 3D from the largest in-plane and z parts.
+      v2 += vz2;
+    }
+    motion_ = {std::sqrt(v2), y_lo, y_hi};
+    motion_valid_ = true;
+    finish(s, last);
+  }
   // The sum of every entry of the state: not finite when any is not.
   static double state_sum(const State& s) {
     return s.x.sum() + s.y.sum() + s.vx.sum() + s.vy.sum() + s.omega.sum() + s.z.sum() +
@@ -268,7 +507,14 @@ class Verlet final : public Integrator {
     primed_ = true;
   }
   double dt_, m_, I_;
-  bool exact_drag_;
+  bool exact_drag_, gjf_;
+  int refine_;
+  // drag: gjf scratch: the new velocities' first part, the noise, the flow.
+  std::vector<double> vp_, xi_, ux_, uy_;
+  // The motion of the state (refine > 0), from drag: gjf's last pass.
+  ode::Motion motion_;
+  bool motion_valid_ = false;
+  std::array<std::uint64_t, 11> level_steps_{};  // steps taken at each level
   Forces f_;
   std::vector<double> rate_;
   bool primed_ = false;
@@ -282,11 +528,18 @@ Schema verlet_schema() {
               ranged("max_dt_omega", "-", 1.0, 0.0, 2.0,
                      "refuse dt omega above this (omega: the fastest oscillation met; 2 is the "
                      "stability bound, and the energy error grows like (dt omega)^2)")};
+  ParamSpec refine = ranged("refine", "-", 0, 0, 10,
+                            "let the step follow the state: steps of dt / 2^k, k <= refine, as "
+                            "fine as the stiffest gap the state can reach asks (0: fixed dt)");
+  refine.integer = true;
+  s.params.push_back(refine);
   s.strings = {{"drag",
-                {"explicit", "exact"},
+                {"explicit", "exact", "gjf"},
                 "explicit",
-                "the linear fluid drag: a force like any other (explicit), or integrated exactly "
-                "(exact), which lifts the 2 tau_rot limit on dt"}};
+                "the linear fluid drag: a force like any other (explicit), integrated exactly "
+                "between the kicks (exact: lifts the 2 tau_rot limit, drift exact for dt << "
+                "tau), or inside the Verlet step (gjf: drift and diffusion exact at any dt / "
+                "tau)"}};
   return s;
 }
 

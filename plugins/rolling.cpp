@@ -12,6 +12,12 @@ class Rolling final : public ContactTermFor<Rolling> {
  public:
   Rolling(const Params& p, const Medium& m) : xi_crit_(p["theta_crit"] * m.R_star()) {}
   int history_size(int dim) const override { return dim == 3 ? 3 : 1; }
+  // xi_R grows at R* times the relative spin, which the couple k_R xi_R
+  // turns back on both particles: omega^2 = 2 R* k_R / I.
+  double rate2(const ContactGeom& g, const ContactConstants& c, double, double I,
+               double) const override {
+    return 2 * c.R_star * 4 * c.F_C * g.x * std::sqrt(g.x) / I;
+  }
 
   // k_R = 4 F_C (a/a0)^(3/2) is a force, so the resisting couple is k_R xi_R
   // itself (N m, the Dominik-Tielens form): +k_R n x xi_R on i, -k_R n x xi_R

@@ -13,6 +13,12 @@ class Sliding final : public ContactTermFor<Sliding> {
  public:
   Sliding(const Params& p, const Medium&) : mu_f_(p["mu_f"]), alpha_t_(p["alpha_t"]) {}
   int history_size(int dim) const override { return dim == 3 ? 3 : 1; }
+  // The spring k_T on the slip velocity, which both translations (1/m each)
+  // and both spins (lever^2 / I each) carry.
+  double rate2(const ContactGeom& g, const ContactConstants& c, double m, double I,
+               double lever) const override {
+    return 8 * c.G_star * g.a * (2 / m + 2 * lever * lever / I);
+  }
 
   template <int D>
   void add_d(const ContactGeom& g, const ContactConstants& c, const Kinematics<D>& k,

@@ -17,6 +17,12 @@ class Twisting final : public ContactTerm {
   Twisting(const Params& p, const Medium&) : mu_f_(p["mu_f"]) {}
   unsigned dimensions() const override { return 1u << 3; }
   int history_size(int) const override { return 1; }
+  // The twist angle grows at the relative spin along n, which k_Q turns back
+  // on both particles: omega^2 = 2 k_Q / I.
+  double rate2(const ContactGeom& g, const ContactConstants& c, double, double I,
+               double) const override {
+    return 2 * limits(g, c).k_Q / I;
+  }
 
   void add(const ContactGeom&, const ContactConstants&, const Kinematics<2>&, const double*,
            ContactForce<2>&) const override {

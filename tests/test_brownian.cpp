@@ -466,3 +466,55 @@ TEST_CASE("brownian: a run continued with --resume is bit-identical to the strai
   // The noise acted: velocities relative to the flow are thermal.
   CHECK(a.state.vy.abs().maxCoeff() > 0.1 * std::sqrt(kT / kMass));
 }
+
+TEST_CASE("brownian: drag: gjf at dt = 1.7 tau keeps kT/m and the Stokes-Einstein D") {
+  // The step of the long-step runs (1e-9 s) is 1.7 tau and 5.7 tau_r, where
+  // the splitting of drag: exact diffuses (x/2) coth(x/2) = 1.23 times too
+  // fast (x = dt/tau); drag: gjf is built to give a free particle the exact
+  // velocity variance and diffusion at any dt. G = 0, windows of 100 steps
+  // (172 tau: the Ornstein-Fuerth offset tau/t is 0.6 %, within the
+  // statistical error).
+  auto run = [&](const std::string& drag) {
+#ifdef _OPENMP
+    ThreadCount tc(1);
+#endif
+    const double dt = 1e-9;
+    const Scenario sc = parse_scenario(
+        cell(0, fmt::format("{{ kind: verlet, dt: {:g}, drag: {} }}", dt, drag)), "<brownian>");
+    auto scene = Scene::build(compose(sc));
+    auto in = integrator_of(sc);
+    State& s = scene->state;
+    const std::size_t n = s.size();
+    long long step = 0;
+    auto advance = [&] { in->advance_to(*scene, static_cast<double>(++step) * dt); };
+    for (int k = 0; k < 20; ++k) advance();
+    Mean ey, ew, dy2;
+    const int win = 100;
+    const double msd = 2 * kD * (win * dt - kTau * (1 - std::exp(-win * dt / kTau)));
+    const double w_F = scene->domain().fluid_rotation();
+    for (int w = 0; w < 6; ++w) {
+      const Eigen::ArrayXd y0 = s.y;
+      for (int k = 1; k <= win; ++k) {
+        advance();
+        // Samples 4 steps apart: velocities then correlate by e^-6.9.
+        if (k % 4 == 0)
+          for (std::size_t i = 0; i < n; ++i) {
+            ey.add(kMass * s.vy[i] * s.vy[i] / kT);
+            const double wr = s.omega[i] - w_F;
+            ew.add(kInertia * wr * wr / kT);
+          }
+      }
+      for (std::size_t i = 0; i < n; ++i) dy2.add((s.y[i] - y0[i]) * (s.y[i] - y0[i]) / msd);
+    }
+    return std::array<Mean, 3>{ey, ew, dy2};
+  };
+  const auto g = run("gjf");
+  check_within("gjf: m v_y^2 / kT", g[0].mean(), 1.0, g[0].se());
+  check_within("gjf: I (w - w_F)^2 / kT", g[1].mean(), 1.0, g[1].se());
+  check_within("gjf: <dy^2> / Ornstein-Fuerth", g[2].mean(), 1.0, g[2].se());
+  // The other splitting at the same step: its diffusion is off by 23 %, far
+  // beyond the error (the check can tell the two apart).
+  const auto e = run("exact");
+  MESSAGE(fmt::format("exact: <dy^2> / Ornstein-Fuerth {:.4f} +- {:.4f}", e[2].mean(), e[2].se()));
+  CHECK(std::abs(e[2].mean() - 1.0) > 10 * e[2].se());
+}

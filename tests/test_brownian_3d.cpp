@@ -35,15 +35,20 @@ void check_within(const std::string& what, const Mean& m, double expected, doubl
 
 }  // namespace
 
-TEST_CASE("brownian 3D: equipartition of all six components - no drift - D in y and z") {
-  const double G = 1e6, dt = 5e-11;
+namespace {
+
+// Lees-Edwards spheres at G = 1e6 s^-1 stepped at dt with the given drag
+// scheme: samples every `every` steps, displacements over windows of `win`
+// steps (a whole number of samples), `windows` of them.
+void check_thermal_3d(const std::string& drag, double dt, int every, int win, int windows) {
+  const double G = 1e6;
   const std::string text = fmt::format(
       "scenario: thermal3d\nseed: 5\n"
       "material: {{ R_p: {:.17g}, rho_p: {:.17g} }}\nfluid: {{ eta_F: {:.17g}, T: {:.17g} }}\n"
       "domain: {{ kind: lees_edwards_3d, L: 3e-6, H: 3e-6, W: 3e-6, phi: 0.05, G: {:.17g} }}\n"
       "interactions:\n  stokes_drag: {{}}\n  fluid_torque: {{}}\n  brownian: {{}}\n"
-      "integrator: {{ kind: verlet, dt: {:.17g}, drag: exact }}\nrun: {{ t_end: 1e-9 }}\n",
-      kR, kRho, kEta, kT_K, G, dt);
+      "integrator: {{ kind: verlet, dt: {:.17g}, drag: {} }}\nrun: {{ t_end: 1e-9 }}\n",
+      kR, kRho, kEta, kT_K, G, dt, drag);
   auto c = compose(parse_scenario(text, "<thermal3d>"));
   auto in = std::move(c.integrator);
   auto scene = Scene::build(std::move(c), true);
@@ -56,18 +61,13 @@ TEST_CASE("brownian 3D: equipartition of all six components - no drift - D in y 
   auto advance = [&](int k) {
     for (int q = 0; q < k; ++q) in->advance_to(*scene, static_cast<double>(++step) * dt);
   };
-  // dt/tau = 0.086, dt/tau_r = 0.29: the OU step samples the velocities
-  // exactly at any dt; the long-time D carries the splitting's bias
-  // (x/2) coth(x/2) - 1 = 6e-4 for x = dt/tau, far below the errors here.
-  const int every = static_cast<int>(std::lround(2 * kTau / dt));
-  const int win = 5 * every;  // about 10 tau, a whole number of samples
   advance(static_cast<int>(std::lround(20 * std::max(kTau, kTauR) / dt)));
   Mean ex, ey, ez, ewx, ewy, ewz, mz, dy2, dz2;
   const double sv = std::sqrt(kT / kMass);
   auto msd = [&](double t) { return 2 * kD * (t - kTau * (1 - std::exp(-t / kTau))); };
   const double msd_t = msd(win * dt);
   std::vector<double> y0(n), z0(n);
-  for (int w = 0; w < 8; ++w) {
+  for (int w = 0; w < windows; ++w) {
     for (std::size_t i = 0; i < n; ++i) {
       y0[i] = s.y[i];
       z0[i] = s.z[i];
@@ -108,4 +108,23 @@ TEST_CASE("brownian 3D: equipartition of all six components - no drift - D in y 
                std::sqrt((1 + std::exp(-2.0)) / (1 - std::exp(-2.0))));
   check_within("<dy^2> / Ornstein-Fuerth", dy2, 1.0);
   check_within("<dz^2> / Ornstein-Fuerth", dz2, 1.0);
+}
+
+}  // namespace
+
+TEST_CASE("brownian 3D: equipartition of all six components - no drift - D in y and z") {
+  // dt/tau = 0.086, dt/tau_r = 0.29: the OU step samples the velocities
+  // exactly at any dt; the long-time D carries the splitting's bias
+  // (x/2) coth(x/2) - 1 = 6e-4 for x = dt/tau, far below the errors here.
+  const double dt = 5e-11;
+  const int every = static_cast<int>(std::lround(2 * kTau / dt));
+  check_thermal_3d("exact", dt, every, 5 * every, 8);  // windows of about 10 tau
+}
+
+TEST_CASE("brownian 3D: drag: gjf at dt = 1.7 tau - all six components and D in y and z") {
+  // dt = 1e-9 s = 1.7 tau = 5.7 tau_r: gjf gives a free particle the exact
+  // velocity variance and diffusion at any dt. Samples 4 steps apart
+  // (correlated by e^-6.9), windows of 100 steps (172 tau: the
+  // Ornstein-Fuerth offset tau/t is 0.6 %, within the errors).
+  check_thermal_3d("gjf", 1e-9, 4, 100, 6);
 }

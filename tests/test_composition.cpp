@@ -367,7 +367,7 @@ TEST_CASE("defaults: coagulum plugins shows every default - names included") {
   REQUIRE(md.status == 0);
   CHECK(contains(md.out, "| `alpha_f` | - | 0.34 | [0, 1000] |"));
   CHECK(contains(md.out, "| `method` | name | dopri5 | rk4, dopri5 |"));
-  CHECK(contains(md.out, "| `drag` | name | explicit | explicit, exact |"));
+  CHECK(contains(md.out, "| `drag` | name | explicit | explicit, exact, gjf |"));
 }
 
 TEST_CASE("defaults: alpha_f or restitution - not both") {

@@ -16,6 +16,9 @@ class Integrator {
   virtual ~Integrator() = default;
   virtual void advance_to(Scene& scene, double t_target) = 0;
   virtual std::uint64_t steps() const = 0;  // accepted steps so far
+  // One line on how the steps were taken (an adaptive fixed-step scheme's
+  // levels, say), for the run's log; empty when there is nothing to add.
+  virtual std::string step_report() const { return {}; }
 
   // Whether the integrator takes a scene's thermal noise (a `brownian`
   // plug-in): empty when it does, otherwise why not, with what to use

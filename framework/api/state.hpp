@@ -1,6 +1,8 @@
 #pragma once
 #include <Eigen/Core>
+#include <algorithm>
 #include <cstddef>
+#include <limits>
 
 namespace coagulum {
 
@@ -37,11 +39,29 @@ struct State {
   }
 };
 
+// How close the pairs of an evaluated state come (squared centre distances,
+// m^2): the nearest pair within the pair range that is not in contact, and
+// the most and the least compressed pairs in contact (infinite, or -infinite
+// for r2_contact_max, where there is none). valid: an evaluation filled it in.
+struct Approach {
+  double r2_free = std::numeric_limits<double>::infinity();
+  double r2_contact_min = std::numeric_limits<double>::infinity();
+  double r2_contact_max = -std::numeric_limits<double>::infinity();
+  bool valid = false;
+  void merge(const Approach& o) {
+    r2_free = std::min(r2_free, o.r2_free);
+    r2_contact_min = std::min(r2_contact_min, o.r2_contact_min);
+    r2_contact_max = std::max(r2_contact_max, o.r2_contact_max);
+  }
+};
+
 // Forces and torques on every particle (N, N m): in 2D fx, fy and the torque
-// about z; in 3D also fz and the torque's x and y components.
+// about z; in 3D also fz and the torque's x and y components; and the
+// closest approach of the pairs at the state they belong to.
 struct Forces {
   Eigen::ArrayXd fx, fy, torque;
   Eigen::ArrayXd fz, torque_x, torque_y;  // 3D only
+  Approach approach;
   void reset(std::size_t n, int dim = 2) {
     const auto m = static_cast<Eigen::Index>(n);
     const auto m3 = dim == 3 ? m : Eigen::Index{0};
@@ -51,6 +71,7 @@ struct Forces {
     fz.setZero(m3);
     torque_x.setZero(m3);
     torque_y.setZero(m3);
+    approach = {};
   }
 };
 

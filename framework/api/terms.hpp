@@ -208,6 +208,14 @@ class ContactTerm {
                             const double* /*history*/, double* /*rate*/) const {}
   virtual void project_history(const ContactGeom&, const ContactConstants&, const Kinematics<3>&,
                                double* /*history*/) const {}
+  // The square of the fastest angular frequency (s^-2) this term's spring
+  // gives a pair in contact at g, for particles of mass m and moment of
+  // inertia I with the contact at `lever` from their centres: the step
+  // guard's bound (StepGuard::level). 0 for a term without a spring.
+  virtual double rate2(const ContactGeom& /*g*/, const ContactConstants& /*c*/, double /*m*/,
+                       double /*I*/, double /*lever*/) const {
+    return 0;
+  }
 
  private:
   [[noreturn]] static void no_3d();

@@ -59,6 +59,19 @@ std::string first_difference(const YAML::Node& a, const YAML::Node& b, const std
       const std::string p = path.empty() ? k : path + "." + k;
       if (std::find(ignored.begin(), ignored.end(), p) != ignored.end()) continue;
       const YAML::Node x = a[k], y = b[k];
+      // Keys added to a schema after a checkpoint was written: absent there,
+      // they held the default, and a run that keeps the default continues.
+      static const std::vector<std::pair<std::string, double>> added_later = {
+          {"integrator.refine", 0.0}};
+      if (!x.IsDefined() && y.IsDefined() && y.IsScalar()) {
+        bool same_default = false;
+        for (const auto& [key, def] : added_later)
+          if (p == key) try {
+              same_default = y.as<double>() == def;
+            } catch (const YAML::Exception&) {
+            }
+        if (same_default) continue;
+      }
       if (!x.IsDefined() || !y.IsDefined())
         return fmt::format("{}: {}", p, x.IsDefined() ? b_absent : "absent in the checkpoint");
       auto d = first_difference(x, y, p, b_absent);

@@ -421,6 +421,8 @@ RunResult run_in(const Scenario& sc, const RunOptions& opt) {
     spdlog::info("{}: reached run.t_end = {:g} s{}", sc.name, t_end, strain_text(t_end));
   log.file().info("finished: {} samples, t = {:.6g} s, {} steps, {:.3f} s wall", series.size(), s.t,
                   steps(), wall_s);
+  if (const std::string report = integrator->step_report(); !report.empty())
+    spdlog::info("{}: {}", sc.name, report);
   log.file().info("summary:\n{}", summary_text(r.summary));
   return r;
 }

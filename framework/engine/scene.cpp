@@ -271,6 +271,7 @@ void Scene::compute(const State& s, const double* hist, Forces& f, double* hist_
     f.reset(n, dim_);
     particle_forces(s, 0, n, f);
     rows_into(0, rows, f);
+    f.approach.valid = true;
     return;
   }
   // Each thread sums the pairs of a contiguous share of the rows into its own
@@ -306,6 +307,12 @@ void Scene::compute(const State& s, const double* hist, Forces& f, double* hist_
     mine.reset(n, dim_);
     rows_into(me == 0 ? 0 : row_cut(me), me + 1 == team ? rows : row_cut(me + 1), mine);
 #pragma omp barrier
+    if (me == 0) {
+      Approach a;
+      for (std::size_t t = 0; t < team; ++t) a.merge(thread_forces_[t].approach);
+      a.valid = true;
+      f.approach = a;
+    }
     const std::size_t lo = share(n, me), hi = share(n, me + 1);
     for (std::size_t i = lo; i < hi; ++i) f.fx[i] = f.fy[i] = f.torque[i] = 0;
     if (n3 > 0)
@@ -351,6 +358,8 @@ void Scene::pair_rows(const State& s, std::size_t begin, std::size_t end, const 
   [[maybe_unused]] const double* z = D == 3 ? s.z.data() : nullptr;
   [[maybe_unused]] double* fz = D == 3 ? f.fz.data() : nullptr;
   [[maybe_unused]] const Box3 box3 = box3_at(s.t);
+  // The closest approaches met (Approach), in locals for the same reason.
+  Approach near;
   for (std::size_t i = begin; i < end; ++i) {
     const std::uint32_t* row_end = nl.end(i);
     for (const std::uint32_t* p = nl.begin(i); p != row_end; ++p) {
@@ -370,6 +379,7 @@ void Scene::pair_rows(const State& s, std::size_t begin, std::size_t end, const 
       }
       if (r2 >= r2_max) continue;
       if (r2 >= r2_hx) {  // not in contact: the normal force alone
+        near.r2_free = std::min(near.r2_free, r2);
         const double G = table(r2);
         fx[i] -= G * dx;
         fy[i] -= G * dy;
@@ -381,6 +391,8 @@ void Scene::pair_rows(const State& s, std::size_t begin, std::size_t end, const 
         }
         continue;
       }
+      near.r2_contact_min = std::min(near.r2_contact_min, r2);
+      near.r2_contact_max = std::max(near.r2_contact_max, r2);
       const double r = std::sqrt(r2);
       const double h = r - R2_;
       const double inv_r = 1.0 / r;
@@ -446,6 +458,16 @@ void Scene::pair_rows(const State& s, std::size_t begin, std::size_t end, const 
       }
     }
   }
+  f.approach.merge(near);
+}
+
+double Scene::contact_rate2(double h) const {
+  if (!cm_) return 0;
+  const ContactGeom g = cm_->geometry(std::min(h, cm_->constants().h_x));
+  double w2 = 0;
+  for (const auto& t : contact_terms_)
+    w2 += t->rate2(g, cm_->constants(), mass_, inertia_, medium_.R_p);
+  return w2;
 }
 
 bool Scene::end_step() { return dim_ == 3 ? end_step_d<3>() : end_step_d<2>(); }

@@ -137,6 +137,11 @@ class Scene {
     separation(s, i, j, dx, dy);
     return dx * dx + dy * dy;
   }
+  // The square of the fastest angular frequency (s^-2) the contact terms'
+  // springs give a pair in contact at gap h < h_x (ContactTerm::rate2,
+  // summed: a bound on the fastest mode of their sum); 0 without a contact
+  // model.
+  double contact_rate2(double h) const;
   // Total potential energy (pair + wall) of state s, J.
   double potential_energy(const State& s) const;
   double kinetic_energy(const State& s) const;

@@ -5,6 +5,7 @@
 // monitoring only, never in the force loop.
 #include <string>
 #include <utility>
+#include <vector>
 
 #include "framework/engine/profile.hpp"
 #include "framework/engine/scene.hpp"
@@ -46,6 +47,32 @@ double scan_start(const NormalProfile& p);
 // it: they stiffen towards the wall, so their rate depends on the state
 // (wall_stiffness_now).
 Rates fastest_rates(const Scene& scene);
+
+// The largest tangent stiffness |dF/dh| of a joined profile over a range of
+// gaps, tabulated once from scan_start to the range (finely near contact, as
+// fastest_rates scans it): over(a, b) is the largest slope of the grid
+// intervals from the one holding a up to b, taken as the range when b is at or
+// beyond h_x (a pair that may leave contact meets the DLVO side there) and as
+// h_x otherwise. Deeper than the table the profile is differentiated at a
+// itself (the JKR branch stiffens monotonically with compression, so a is
+// then the stiffest gap of the range). Conservative by construction: the
+// interval holding a counts whole.
+class StiffnessEnvelope {
+ public:
+  StiffnessEnvelope() = default;
+  StiffnessEnvelope(const NormalProfile& p, double R_p);
+  double over(double a, double b) const;
+
+ private:
+  const NormalProfile* p_ = nullptr;
+  double h_x_ = 0, dh_ = 0;
+  std::vector<double> h_;           // grid, ascending
+  std::vector<double> to_contact_;  // largest slope from interval i up to h_x
+  std::vector<double> to_range_;    // largest slope from interval i up to the range
+};
+
+// The stiffness of the wall terms at gap H (0 without walls).
+double wall_stiffness_at(const Scene& scene, double H);
 
 // The stiffness of the wall terms at the smallest particle-wall gap of the
 // current state, and that gap, into H_min (wall terms stiffen towards the
