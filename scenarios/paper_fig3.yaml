@@ -1,6 +1,10 @@
 # The paper's main run (its Figures 3 and 4): 4000 particles (N = 3979) at
 # phi = 0.40 in a 12.5 um x 6.25 um shear cell at G = 6.4e4 s^-1, all nine force
-# plug-ins at the parameters of MODEL.md §1.
+# plug-ins at the parameters of MODEL.md §1. Stepped at 1e-9 s with the drag
+# inside the step and finer steps where a pair nears contact (drag: gjf,
+# refine: 3; docs/accuracy.md: the same t_c and k11 as explicit Verlet at
+# 1e-10 s, which `--set integrator.drag=explicit --set integrator.dt=1e-10
+# --set integrator.refine=0` gives back): 1 ms in under 3 min on 2 cores.
 scenario: paper_fig3
 seed: 1
 material: { R_p: 50e-9, rho_p: 1050, E: 40e6, nu: 0.2, gamma: 3e-3 }
@@ -16,5 +20,5 @@ interactions:
   hydration_wall:     { F0: 2e8, delta0: 3e-10 }
   stokes_drag:        {}
   fluid_torque:       {}
-integrator: { kind: verlet, dt: 1e-10 }
+integrator: { kind: verlet, dt: 1e-9, drag: gjf, refine: 3 }
 run:        { t_end: 1e-3, sample_dt: 4e-8 }
