@@ -182,13 +182,12 @@ class Verlet final : public Integrator {
     State& s = scene.state;
     const double dt = t_new - s.t;
     const double h = 0.5 * dt;
-    kick(s, h);
     if (exact_drag_) {
-      drift(s, h);
+      kick_drift(s, h, h);
       relax(scene, dt, steps_);
       drift(s, h);
     } else {
-      drift(s, dt);
+      kick_drift(s, h, dt);
     }
     for (std::size_t k = 0; k < rate_.size(); ++k) scene.history[k] += dt * rate_[k];
     s.t = t_new;
@@ -317,15 +316,16 @@ class Verlet final : public Integrator {
       y[i] += tr.first(vy[i], fy[i] + cv * fv, noise_of(1, i), vp[n + i]);
       ro.first(w[i], tq[i] + w_drag, noise_of(2, i), vp[2 * n + i]);
     }
+    // The 3D components (the flow has no z component and rotates about z
+    // alone); the force arrays are taken anew after each evaluation.
+    double* z = s.z.data();
+    double* vz = s.vz.data();
+    double* wx = s.omega_x.data();
+    double* wy = s.omega_y.data();
+    const double* fz = f_.fz.data();
+    const double* tqx = f_.torque_x.data();
+    const double* tqy = f_.torque_y.data();
     if (three) {
-      // The flow has no z component and rotates about z alone.
-      double* z = s.z.data();
-      double* vz = s.vz.data();
-      double* wx = s.omega_x.data();
-      double* wy = s.omega_y.data();
-      const double* fz = f_.fz.data();
-      const double* tqx = f_.torque_x.data();
-      const double* tqy = f_.torque_y.data();
 #pragma omp parallel for schedule(static) if (kParallel <= n)
       for (std::size_t i = 0; i < n; ++i) {
         z[i] += tr.first(vz[i], fz[i], noise_of(3, i), vp[3 * n + i]);
@@ -341,6 +341,9 @@ class Verlet final : public Integrator {
     fx = f_.fx.data();
     fy = f_.fy.data();
     tq = f_.torque.data();
+    fz = f_.fz.data();
+    tqx = f_.torque_x.data();
+    tqy = f_.torque_y.data();
     if (!linear)
       for (std::size_t i = 0; i < n; ++i) dom.fluid_velocity(x[i], y[i], ux_[i], uy_[i]);
     // The second half, and the motion the next step's level reads.
@@ -360,12 +363,6 @@ class Verlet final : public Integrator {
       y_hi = std::max(y_hi, y[i]);
     }
     if (three) {
-      double* vz = s.vz.data();
-      double* wx = s.omega_x.data();
-      double* wy = s.omega_y.data();
-      const double* fz = f_.fz.data();
-      const double* tqx = f_.torque_x.data();
-      const double* tqy = f_.torque_y.data();
       double vz2 = 0;
 #pragma omp parallel for schedule(static) if (kParallel <= n) reduction(max : vz2)
       for (std::size_t i = 0; i < n; ++i) {
@@ -414,6 +411,50 @@ class Verlet final : public Integrator {
       vz[i] += a * fz[i];
       wx[i] += b * tqx[i];
       wy[i] += b * tqy[i];
+    }
+  }
+  // kick(h) then drift(dt) in one pass: each particle's updates in the same
+  // order as the two passes make them, so the same numbers, for one pass.
+  void kick_drift(State& s, double h, double dt) const {
+    const std::size_t n = s.size();
+    const double a = h / m_, b = h / I_;
+    double* x = s.x.data();
+    double* y = s.y.data();
+    double* vx = s.vx.data();
+    double* vy = s.vy.data();
+    double* w = s.omega.data();
+    const double* fx = f_.fx.data();
+    const double* fy = f_.fy.data();
+    const double* tq = f_.torque.data();
+    if (!s.three_d()) {
+#pragma omp parallel for schedule(static) if (kParallel <= n)
+      for (std::size_t i = 0; i < n; ++i) {
+        vx[i] += a * fx[i];
+        vy[i] += a * fy[i];
+        w[i] += b * tq[i];
+        x[i] += dt * vx[i];
+        y[i] += dt * vy[i];
+      }
+      return;
+    }
+    double* z = s.z.data();
+    double* vz = s.vz.data();
+    double* wx = s.omega_x.data();
+    double* wy = s.omega_y.data();
+    const double* fz = f_.fz.data();
+    const double* tqx = f_.torque_x.data();
+    const double* tqy = f_.torque_y.data();
+#pragma omp parallel for schedule(static) if (kParallel <= n)
+    for (std::size_t i = 0; i < n; ++i) {
+      vx[i] += a * fx[i];
+      vy[i] += a * fy[i];
+      w[i] += b * tq[i];
+      vz[i] += a * fz[i];
+      wx[i] += b * tqx[i];
+      wy[i] += b * tqy[i];
+      x[i] += dt * vx[i];
+      y[i] += dt * vy[i];
+      z[i] += dt * vz[i];
     }
   }
   static void drift(State& s, double dt) {
