@@ -613,7 +613,9 @@ bool Scene::end_step_d() {
   if (now.size() != contacts_.size()) changed = true;
   std::swap(contacts_, next_contacts_);
   std::swap(history, next_history_);
-  update_row_cost();
+  // The row costs depend on which pairs are in contact alone: unchanged
+  // unless a contact came or went (which `changed` then says).
+  if (changed || row_cost_.size() != state.size() + 1) update_row_cost();
   return changed;
 }
 
