@@ -1,0 +1,38 @@
+# coagulum 0.1.0: results of a run
+scenario: {value: paper_fig3, unit: "-"}
+complete: {value: true, unit: "-"}
+stop_reason: {value: plateau, unit: "-", note: "run.stop: n_p stayed within 3896..3975 over the last 2.5e-05 s (tolerance 0.02 of max n_p), after rising by 3975 of N = 3979 (at least 0.5 N needed)"}
+N: {value: 3979, unit: "-", note: particles}
+t_end: {value: 0.001, unit: s}
+t_reached: {value: 8.2200000000000006e-05, unit: s, note: simulated time reached}
+strain_reached: {value: 32.880000000000003, unit: "-", note: G t_reached}
+samples: {value: 2056, unit: "-"}
+steps: {value: 294897, unit: "-", note: accepted integrator steps}
+rhs_evaluations: {value: 294898, unit: "-"}
+wall_time: {value: 179.91595584000001, unit: s}
+output_time: {value: 2.1671182720000006, unit: s, note: "of it, in the per-sample analysis, trajectory and checkpoints (this session)"}
+sim_rate: {value: 4.5687998941628499e-07, unit: s s^-1, note: simulated per wall second}
+steps_per_s: {value: 1639.0819737091751, unit: s^-1}
+threads: {value: 1, unit: "-"}
+contacts: {value: 6863, unit: "-", note: final}
+h_bond: {value: 2.4973769950433321e-10, unit: m, note: bond threshold on the surface gap}
+n_p: {value: 3975, unit: "-", note: "final: particles in aggregates of two or more"}
+n_p2: {value: 0, unit: "-", note: "final: particles in doublets"}
+n_aggregates: {value: 12, unit: "-", note: final}
+largest_aggregate: {value: 1611, unit: "-", note: final}
+kinetics_applicable: {value: true, unit: "-"}
+r11_max: {value: 2807122.8429289218, unit: s^-1, note: half the largest smoothed d n_p2/dt}
+t_r11_max: {value: 8.6799999999999999e-06, unit: s}
+smooth_window: {value: 1.7347234759767905e-05, unit: s, note: width of the d n_p2/dt smoother used}
+k11: {value: 1.8468954311704848e-18, unit: m^3 s^-1, note: eq 21-22}
+beta: {value: 2.7703431467557281e-11, unit: m^2 s^-1, note: 2 A_T r11_max / N^2}
+t_c_reached: {value: true, unit: "-"}
+t_c: {value: 1.9873542545842777e-05, unit: s, note: two-line construction}
+t_c11: {value: 0.00070873278845331089, unit: s, note: eq 25}
+Pe: {value: 114.47826411215067, unit: "-", note: 3 pi R_p^3 eta_F G / k_B T}
+k11_smoluchowski: {value: 5.3333333333333316e-16, unit: m^3 s^-1, note: eq 24}
+beta_2d: {value: 4.0000000000000002e-09, unit: m^2 s^-1, note: 4 G R_p^2}
+lag_a: {value: -27.117844060701202, unit: "-", note: lag line n_p = a + b t}
+lag_b: {value: 27273301.073006522, unit: s^-1}
+growth_a: {value: -1966.4846758460253, unit: "-", note: growth line n_p = a + b t}
+growth_b: {value: 124858662.48060361, unit: s^-1}

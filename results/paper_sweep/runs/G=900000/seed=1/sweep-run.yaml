@@ -1,0 +1,22 @@
+status: t_c_not_reached
+error: "the two lines intersect at t = -2.703e-07 s, before the run starts: no distinct lag phase"
+stop: "plateau"
+wall_time: 60.161474255
+results:
+  N: 3979
+  t_reached: 2.252e-05
+  k11: 3.907282823250909e-17
+  k11_smoluchowski: 1.1999999999999998e-15
+  beta: 5.860924234876366e-10
+  t_c: ~
+  t_c11: 3.35003993344426e-05
+  Pe: 257.57609425233903
+sets:
+  - "integrator.dt=1e-9"
+  - "integrator.drag=gjf"
+  - "integrator.refine=3"
+  - "integrator.max_dt_omega=1.5"
+  - "run.trajectory_every=2500"
+  - "run.stop={plateau_strain: 10}"
+  - "domain.G=9.0e5"
+  - "seed=1"
