@@ -1,18 +1,18 @@
 # coagulum 0.1.0: results of a run
 scenario: {value: paper_fig3, unit: "-"}
-complete: {value: false, unit: "-", note: stopped by a signal; continue with --resume}
-stop_reason: {value: signal, unit: "-", note: stopped by a signal; continue with --resume}
+complete: {value: true, unit: "-"}
+stop_reason: {value: t_end, unit: "-", note: reached run.t_end}
 N: {value: 2487, unit: "-", note: particles}
 t_end: {value: 0.001, unit: s}
-t_reached: {value: 2.5199999999999999e-05, unit: s, note: simulated time reached}
-strain_reached: {value: 2.52, unit: "-", note: G t_reached}
-samples: {value: 631, unit: "-"}
-steps: {value: 25200, unit: "-", note: accepted integrator steps}
-rhs_evaluations: {value: 25201, unit: "-"}
-wall_time: {value: 1.9826446559999999, unit: s}
-output_time: {value: 0.29271438899999969, unit: s, note: "of it, in the per-sample analysis, trajectory and checkpoints (this session)"}
-sim_rate: {value: 1.2710295777782582e-05, unit: s s^-1, note: simulated per wall second}
-steps_per_s: {value: 12710.295777782583, unit: s^-1}
+t_reached: {value: 0.001, unit: s, note: simulated time reached}
+strain_reached: {value: 100, unit: "-", note: G t_reached}
+samples: {value: 25001, unit: "-"}
+steps: {value: 1000000, unit: "-", note: accepted integrator steps}
+rhs_evaluations: {value: 1000002, unit: "-"}
+wall_time: {value: 87.67545346, unit: s}
+output_time: {value: 14.847915667000017, unit: s, note: "of it, in the per-sample analysis, trajectory and checkpoints (this session)"}
+sim_rate: {value: 1.140570091783133e-05, unit: s s^-1, note: simulated per wall second}
+steps_per_s: {value: 11405.700917831329, unit: s^-1}
 threads: {value: 1, unit: "-"}
 contacts: {value: 0, unit: "-", note: final}
 h_bond: {value: 2.4973769950433321e-10, unit: m, note: bond threshold on the surface gap}
@@ -23,7 +23,7 @@ largest_aggregate: {value: 1, unit: "-", note: final}
 kinetics_applicable: {value: true, unit: "-"}
 r11_max: {value: 0, unit: s^-1, note: half the largest smoothed d n_p2/dt}
 t_r11_max: {value: 8.0000000000000002e-08, unit: s}
-smooth_window: {value: 1.5999999999999847e-07, unit: s, note: width of the d n_p2/dt smoother used}
+smooth_window: {value: 1.5999999999991715e-07, unit: s, note: width of the d n_p2/dt smoother used}
 k11: {value: 0, unit: m^3 s^-1, note: eq 21-22}
 beta: {value: 0, unit: m^2 s^-1, note: 2 A_T r11_max / N^2}
 t_c_reached: {value: false, unit: "-", note: no aggregates formed (n_p = 0 throughout)}
