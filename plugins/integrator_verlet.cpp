@@ -183,11 +183,11 @@ class Verlet final : public Integrator {
     const double dt = t_new - s.t;
     const double h = 0.5 * dt;
     if (exact_drag_) {
-      kick_drift(s, h, h);
+      kick<true>(s, h, h);
       relax(scene, dt, steps_);
       drift(s, h);
     } else {
-      kick_drift(s, h, dt);
+      kick<true>(s, h, dt);
     }
     for (std::size_t k = 0; k < rate_.size(); ++k) scene.history[k] += dt * rate_[k];
     s.t = t_new;
@@ -383,39 +383,11 @@ class Verlet final : public Integrator {
     return s.x.sum() + s.y.sum() + s.vx.sum() + s.vy.sum() + s.omega.sum() + s.z.sum() +
            s.vz.sum() + s.omega_x.sum() + s.omega_y.sum();
   }
-  // v += h F/m, w += h M/I.
-  void kick(State& s, double h) const {
-    const std::size_t n = s.size();
-    const double a = h / m_, b = h / I_;
-    double* vx = s.vx.data();
-    double* vy = s.vy.data();
-    double* w = s.omega.data();
-    const double* fx = f_.fx.data();
-    const double* fy = f_.fy.data();
-    const double* tq = f_.torque.data();
-#pragma omp parallel for schedule(static) if (kParallel <= n)
-    for (std::size_t i = 0; i < n; ++i) {
-      vx[i] += a * fx[i];
-      vy[i] += a * fy[i];
-      w[i] += b * tq[i];
-    }
-    if (!s.three_d()) return;
-    double* vz = s.vz.data();
-    double* wx = s.omega_x.data();
-    double* wy = s.omega_y.data();
-    const double* fz = f_.fz.data();
-    const double* tqx = f_.torque_x.data();
-    const double* tqy = f_.torque_y.data();
-#pragma omp parallel for schedule(static) if (kParallel <= n)
-    for (std::size_t i = 0; i < n; ++i) {
-      vz[i] += a * fz[i];
-      wx[i] += b * tqx[i];
-      wy[i] += b * tqy[i];
-    }
-  }
-  // kick(h) then drift(dt) in one pass: each particle's updates in the same
-  // order as the two passes make them, so the same numbers, for one pass.
-  void kick_drift(State& s, double h, double dt) const {
+  // v += h F/m, w += h M/I; with Drift, then x += dt v in the same pass
+  // (each particle's updates in the order two passes would make them, so the
+  // same numbers).
+  template <bool Drift = false>
+  void kick(State& s, double h, double dt = 0) const {
     const std::size_t n = s.size();
     const double a = h / m_, b = h / I_;
     double* x = s.x.data();
@@ -432,8 +404,10 @@ class Verlet final : public Integrator {
         vx[i] += a * fx[i];
         vy[i] += a * fy[i];
         w[i] += b * tq[i];
-        x[i] += dt * vx[i];
-        y[i] += dt * vy[i];
+        if constexpr (Drift) {
+          x[i] += dt * vx[i];
+          y[i] += dt * vy[i];
+        }
       }
       return;
     }
@@ -452,9 +426,11 @@ class Verlet final : public Integrator {
       vz[i] += a * fz[i];
       wx[i] += b * tqx[i];
       wy[i] += b * tqy[i];
-      x[i] += dt * vx[i];
-      y[i] += dt * vy[i];
-      z[i] += dt * vz[i];
+      if constexpr (Drift) {
+        x[i] += dt * vx[i];
+        y[i] += dt * vy[i];
+        z[i] += dt * vz[i];
+      }
     }
   }
   static void drift(State& s, double dt) {
