@@ -42,11 +42,6 @@
 namespace coagulum {
 namespace {
 
-// From this many particles on, the per-particle updates run on the scene's
-// OpenMP threads (as its force loop does), so that no thread idles between
-// force evaluations.
-[[maybe_unused]] constexpr std::size_t kParallel = 512;  // used by OpenMP pragmas only
-
 class Verlet final : public Integrator {
  public:
   Verlet(const Params& p, const Medium& m)
@@ -81,7 +76,7 @@ class Verlet final : public Integrator {
       for (long long k = 1; k <= n; ++k) {
         const bool last = k == n;
         step(scene, last ? t_target : t0 + static_cast<double>(k) * dt_, last);
-        guard_.check(scene);
+        guard_.check(scene, f_.approach);
       }
       return;
     }
@@ -183,18 +178,18 @@ class Verlet final : public Integrator {
     const double dt = t_new - s.t;
     const double h = 0.5 * dt;
     if (exact_drag_) {
-      kick<true>(s, h, h);
+      kick<true>(scene, s, h, h);
       relax(scene, dt, steps_);
-      drift(s, h);
+      drift(scene, s, h);
     } else {
-      kick<true>(s, h, dt);
+      kick<true>(scene, s, h, dt);
     }
     for (std::size_t k = 0; k < rate_.size(); ++k) scene.history[k] += dt * rate_[k];
     s.t = t_new;
     scene.end_step();
     rate_.resize(scene.history.size());
     scene.compute(s, scene.history.data(), f_, rate_.data());
-    kick(s, h);
+    kick(scene, s, h);
     finish(s, last);
   }
   void finish(const State& s, bool last) {
@@ -275,64 +270,45 @@ class Verlet final : public Integrator {
       uy_.resize(n);
       for (std::size_t i = 0; i < n; ++i) dom.fluid_velocity(s.x[i], s.y[i], ux_[i], uy_[i]);
     }
-    // The noise of the step, component-major (width x n), or none.
-    if constexpr (Thermal) {
-      xi_.resize(static_cast<std::size_t>(width) * n);
-      const std::uint64_t step = steps_;
-#pragma omp parallel for schedule(static) if (kParallel <= n)
-      for (std::size_t i = 0; i < n; ++i) {
-        double xi[6];
-        noise->normals(step, static_cast<std::uint32_t>(i), xi, width);
-        for (int k = 0; k < width; ++k) xi_[static_cast<std::size_t>(k) * n + i] = xi[k];
-      }
-    }
     vp_.resize(static_cast<std::size_t>(width) * n);
     double* x = s.x.data();
     double* y = s.y.data();
+    double* z = s.z.data();
     double* vx = s.vx.data();
     double* vy = s.vy.data();
+    double* vz = s.vz.data();
     double* w = s.omega.data();
+    double* wx = s.omega_x.data();
+    double* wy = s.omega_y.data();
     double* vp = vp_.data();
     const double* fx = f_.fx.data();
     const double* fy = f_.fy.data();
     const double* tq = f_.torque.data();
-    const double* ux = linear ? nullptr : ux_.data();
-    const double* uy = linear ? nullptr : uy_.data();
-    const double* xi = Thermal ? xi_.data() : nullptr;
-    const double cv = d.c_v, w_drag = d.c_w * w_F;
-    // The noise of component k of particle i (0 without noise).
-    auto noise_of = [&](int k, std::size_t i) {
-      if constexpr (Thermal)
-        return xi[static_cast<std::size_t>(k) * n + i];
-      else
-        return 0.0;
-    };
-    // The first half, every component of a particle in one pass (the flow
-    // along x at the old y); vp component-major.
-#pragma omp parallel for schedule(static) if (kParallel <= n)
-    for (std::size_t i = 0; i < n; ++i) {
-      const double fu = ux ? ux[i] : G * y[i] + u0, fv = uy ? uy[i] : 0.0;
-      x[i] += tr.first(vx[i], fx[i] + cv * fu, noise_of(0, i), vp[i]);
-      y[i] += tr.first(vy[i], fy[i] + cv * fv, noise_of(1, i), vp[n + i]);
-      ro.first(w[i], tq[i] + w_drag, noise_of(2, i), vp[2 * n + i]);
-    }
-    // The 3D components (the flow has no z component and rotates about z
-    // alone); the force arrays are taken anew after each evaluation.
-    double* z = s.z.data();
-    double* vz = s.vz.data();
-    double* wx = s.omega_x.data();
-    double* wy = s.omega_y.data();
     const double* fz = f_.fz.data();
     const double* tqx = f_.torque_x.data();
     const double* tqy = f_.torque_y.data();
-    if (three) {
-#pragma omp parallel for schedule(static) if (kParallel <= n)
-      for (std::size_t i = 0; i < n; ++i) {
-        z[i] += tr.first(vz[i], fz[i], noise_of(3, i), vp[3 * n + i]);
-        ro.first(wx[i], tqx[i], noise_of(4, i), vp[4 * n + i]);
-        ro.first(wy[i], tqy[i], noise_of(5, i), vp[5 * n + i]);
+    const double* ux = linear ? nullptr : ux_.data();
+    const double* uy = linear ? nullptr : uy_.data();
+    const double cv = d.c_v, w_drag = d.c_w * w_F;
+    const std::uint64_t step = steps_;
+    // The first half, every component of a particle in one pass (the flow
+    // along x at the old y; in 3D it has no z component and rotates about z
+    // alone), with the particle's normals of the step; vp component-major.
+    scene.for_blocks(n, [&](std::size_t lo, std::size_t hi, int) {
+      double xi[6] = {};
+      for (std::size_t i = lo; i < hi; ++i) {
+        if constexpr (Thermal) noise->normals(step, static_cast<std::uint32_t>(i), xi, width);
+        const double fu = ux ? ux[i] : G * y[i] + u0, fv = uy ? uy[i] : 0.0;
+        x[i] += tr.first(vx[i], fx[i] + cv * fu, xi[0], vp[i]);
+        y[i] += tr.first(vy[i], fy[i] + cv * fv, xi[1], vp[n + i]);
+        ro.first(w[i], tq[i] + w_drag, xi[2], vp[2 * n + i]);
+        if (three) {
+          z[i] += tr.first(vz[i], fz[i], xi[3], vp[3 * n + i]);
+          ro.first(wx[i], tqx[i], xi[4], vp[4 * n + i]);
+          ro.first(wy[i], tqy[i], xi[5], vp[5 * n + i]);
+        }
       }
-    }
+    });
     for (std::size_t k = 0; k < rate_.size(); ++k) scene.history[k] += dt * rate_[k];
     s.t = t_new;
     scene.end_step();
@@ -347,34 +323,40 @@ class Verlet final : public Integrator {
     if (!linear)
       for (std::size_t i = 0; i < n; ++i) dom.fluid_velocity(x[i], y[i], ux_[i], uy_[i]);
     // The second half, and the motion the next step's level reads.
-    double v2 = 0, y_lo = std::numeric_limits<double>::infinity(), y_hi = -y_lo;
-#pragma omp parallel for schedule(static) if (kParallel <= n) reduction(max         \
-                                                                        : v2, y_hi) \
-    reduction(min                                                                   \
-              : y_lo)
-    for (std::size_t i = 0; i < n; ++i) {
-      const double fu = ux ? ux[i] : G * y[i] + u0, fv = uy ? uy[i] : 0.0;
-      vx[i] = tr.second(vp[i], fx[i] + cv * fu);
-      vy[i] = tr.second(vp[n + i], fy[i] + cv * fv);
-      w[i] = ro.second(vp[2 * n + i], tq[i] + w_drag);
-      const double ax = vx[i] - fu, ay = vy[i] - fv;
-      v2 = std::max(v2, ax * ax + ay * ay);
-      y_lo = std::min(y_lo, y[i]);
-      y_hi = std::max(y_hi, y[i]);
-    }
-    if (three) {
-      double vz2 = 0;
-#pragma omp parallel for schedule(static) if (kParallel <= n) reduction(max : vz2)
-      for (std::size_t i = 0; i < n; ++i) {
-        vz[i] = tr.second(vp[3 * n + i], fz[i]);
-        wx[i] = ro.second(vp[4 * n + i], tqx[i]);
-        wy[i] = ro.second(vp[5 * n + i], tqy[i]);
-        vz2 = std::max(vz2, vz[i] * vz[i]);
+    // Each block's largest |v - u|^2 in the plane and v_z^2, lowest and
+    // highest y; then over the blocks.
+    partials_.assign(static_cast<std::size_t>(scene.threads_for(n)), MotionPart{});
+    const int blocks = scene.for_blocks(n, [&](std::size_t lo, std::size_t hi, int k) {
+      MotionPart m;
+      for (std::size_t i = lo; i < hi; ++i) {
+        const double fu = ux ? ux[i] : G * y[i] + u0, fv = uy ? uy[i] : 0.0;
+        vx[i] = tr.second(vp[i], fx[i] + cv * fu);
+        vy[i] = tr.second(vp[n + i], fy[i] + cv * fv);
+        w[i] = ro.second(vp[2 * n + i], tq[i] + w_drag);
+        const double ax = vx[i] - fu, ay = vy[i] - fv;
+        m.v2 = std::max(m.v2, ax * ax + ay * ay);
+        m.y_lo = std::min(m.y_lo, y[i]);
+        m.y_hi = std::max(m.y_hi, y[i]);
       }
-      // A bound on |v - u| in 3D from the largest in-plane and z parts.
-      v2 += vz2;
+      if (three)
+        for (std::size_t i = lo; i < hi; ++i) {
+          vz[i] = tr.second(vp[3 * n + i], fz[i]);
+          wx[i] = ro.second(vp[4 * n + i], tqx[i]);
+          wy[i] = ro.second(vp[5 * n + i], tqy[i]);
+          m.vz2 = std::max(m.vz2, vz[i] * vz[i]);
+        }
+      partials_[static_cast<std::size_t>(k)] = m;
+    });
+    MotionPart all;
+    for (int k = 0; k < blocks; ++k) {
+      const MotionPart& m = partials_[static_cast<std::size_t>(k)];
+      all.v2 = std::max(all.v2, m.v2);
+      all.vz2 = std::max(all.vz2, m.vz2);
+      all.y_lo = std::min(all.y_lo, m.y_lo);
+      all.y_hi = std::max(all.y_hi, m.y_hi);
     }
-    motion_ = {std::sqrt(v2), y_lo, y_hi};
+    // A bound on |v - u| in 3D from the largest in-plane and z parts.
+    motion_ = {std::sqrt(all.v2 + all.vz2), all.y_lo, all.y_hi};
     motion_valid_ = true;
     finish(s, last);
   }
@@ -387,7 +369,7 @@ class Verlet final : public Integrator {
   // (each particle's updates in the order two passes would make them, so the
   // same numbers).
   template <bool Drift = false>
-  void kick(State& s, double h, double dt = 0) const {
+  void kick(const Scene& scene, State& s, double h, double dt = 0) const {
     const std::size_t n = s.size();
     const double a = h / m_, b = h / I_;
     double* x = s.x.data();
@@ -399,16 +381,17 @@ class Verlet final : public Integrator {
     const double* fy = f_.fy.data();
     const double* tq = f_.torque.data();
     if (!s.three_d()) {
-#pragma omp parallel for schedule(static) if (kParallel <= n)
-      for (std::size_t i = 0; i < n; ++i) {
-        vx[i] += a * fx[i];
-        vy[i] += a * fy[i];
-        w[i] += b * tq[i];
-        if constexpr (Drift) {
-          x[i] += dt * vx[i];
-          y[i] += dt * vy[i];
+      scene.for_blocks(n, [&](std::size_t lo, std::size_t hi, int) {
+        for (std::size_t i = lo; i < hi; ++i) {
+          vx[i] += a * fx[i];
+          vy[i] += a * fy[i];
+          w[i] += b * tq[i];
+          if constexpr (Drift) {
+            x[i] += dt * vx[i];
+            y[i] += dt * vy[i];
+          }
         }
-      }
+      });
       return;
     }
     double* z = s.z.data();
@@ -418,37 +401,38 @@ class Verlet final : public Integrator {
     const double* fz = f_.fz.data();
     const double* tqx = f_.torque_x.data();
     const double* tqy = f_.torque_y.data();
-#pragma omp parallel for schedule(static) if (kParallel <= n)
-    for (std::size_t i = 0; i < n; ++i) {
-      vx[i] += a * fx[i];
-      vy[i] += a * fy[i];
-      w[i] += b * tq[i];
-      vz[i] += a * fz[i];
-      wx[i] += b * tqx[i];
-      wy[i] += b * tqy[i];
-      if constexpr (Drift) {
-        x[i] += dt * vx[i];
-        y[i] += dt * vy[i];
-        z[i] += dt * vz[i];
+    scene.for_blocks(n, [&](std::size_t lo, std::size_t hi, int) {
+      for (std::size_t i = lo; i < hi; ++i) {
+        vx[i] += a * fx[i];
+        vy[i] += a * fy[i];
+        w[i] += b * tq[i];
+        vz[i] += a * fz[i];
+        wx[i] += b * tqx[i];
+        wy[i] += b * tqy[i];
+        if constexpr (Drift) {
+          x[i] += dt * vx[i];
+          y[i] += dt * vy[i];
+          z[i] += dt * vz[i];
+        }
       }
-    }
+    });
   }
-  static void drift(State& s, double dt) {
+  static void drift(const Scene& scene, State& s, double dt) {
     const std::size_t n = s.size();
     double* x = s.x.data();
     double* y = s.y.data();
+    double* z = s.three_d() ? s.z.data() : nullptr;
     const double* vx = s.vx.data();
     const double* vy = s.vy.data();
-#pragma omp parallel for schedule(static) if (kParallel <= n)
-    for (std::size_t i = 0; i < n; ++i) {
-      x[i] += dt * vx[i];
-      y[i] += dt * vy[i];
-    }
-    if (!s.three_d()) return;
-    double* z = s.z.data();
     const double* vz = s.vz.data();
-#pragma omp parallel for schedule(static) if (kParallel <= n)
-    for (std::size_t i = 0; i < n; ++i) z[i] += dt * vz[i];
+    scene.for_blocks(n, [&](std::size_t lo, std::size_t hi, int) {
+      for (std::size_t i = lo; i < hi; ++i) {
+        x[i] += dt * vx[i];
+        y[i] += dt * vy[i];
+      }
+      if (z)
+        for (std::size_t i = lo; i < hi; ++i) z[i] += dt * vz[i];
+    });
   }
   // The drag alone over dt, exactly, at the particles' current positions;
   // with thermal noise, the Ornstein-Uhlenbeck step with the normals of `step`.
@@ -484,39 +468,46 @@ class Verlet final : public Integrator {
     const std::size_t n = s.size();
     if (s.three_d()) {
       // The flow has no z component and rotates about z alone.
-#pragma omp parallel for schedule(static) if (kParallel <= n)
-      for (std::size_t i = 0; i < n; ++i) {
+      scene.for_blocks(n, [&](std::size_t lo, std::size_t hi, int) {
+        for (std::size_t i = lo; i < hi; ++i) {
+          if constexpr (Thermal) {
+            // Six normals per particle: the first three are those the loop
+            // below draws for vx, vy and omega (the stream's first block).
+            double xi[6];
+            noise->normals(step, static_cast<std::uint32_t>(i), xi, 6);
+            s.vz[i] = s.vz[i] * ev + sv * xi[3];
+            s.omega_x[i] = s.omega_x[i] * ew + sw * xi[4];
+            s.omega_y[i] = s.omega_y[i] * ew + sw * xi[5];
+          } else {
+            s.vz[i] *= ev;
+            s.omega_x[i] *= ew;
+            s.omega_y[i] *= ew;
+          }
+        }
+      });
+    }
+    // (A flow other than the linear one is evaluated by one thread.)
+    auto relax_in_plane = [&](std::size_t lo, std::size_t hi, int) {
+      for (std::size_t i = lo; i < hi; ++i) {
+        double ux = G * s.y[i] + u0, uy = 0;
+        if (!linear) dom.fluid_velocity(s.x[i], s.y[i], ux, uy);
         if constexpr (Thermal) {
-          // Six normals per particle: the first three are those the loop
-          // below draws for vx, vy and omega (the stream's first block).
-          double xi[6];
-          noise->normals(step, static_cast<std::uint32_t>(i), xi, 6);
-          s.vz[i] = s.vz[i] * ev + sv * xi[3];
-          s.omega_x[i] = s.omega_x[i] * ew + sw * xi[4];
-          s.omega_y[i] = s.omega_y[i] * ew + sw * xi[5];
+          double xi[3];
+          noise->normals(step, static_cast<std::uint32_t>(i), xi, 3);
+          s.vx[i] = ux + (s.vx[i] - ux) * ev + sv * xi[0];
+          s.vy[i] = uy + (s.vy[i] - uy) * ev + sv * xi[1];
+          s.omega[i] = w_F + (s.omega[i] - w_F) * ew + sw * xi[2];
         } else {
-          s.vz[i] *= ev;
-          s.omega_x[i] *= ew;
-          s.omega_y[i] *= ew;
+          s.vx[i] = ux + (s.vx[i] - ux) * ev;
+          s.vy[i] = uy + (s.vy[i] - uy) * ev;
+          s.omega[i] = w_F + (s.omega[i] - w_F) * ew;
         }
       }
-    }
-#pragma omp parallel for schedule(static) if (kParallel <= n && linear)
-    for (std::size_t i = 0; i < n; ++i) {
-      double ux = G * s.y[i] + u0, uy = 0;
-      if (!linear) dom.fluid_velocity(s.x[i], s.y[i], ux, uy);
-      if constexpr (Thermal) {
-        double xi[3];
-        noise->normals(step, static_cast<std::uint32_t>(i), xi, 3);
-        s.vx[i] = ux + (s.vx[i] - ux) * ev + sv * xi[0];
-        s.vy[i] = uy + (s.vy[i] - uy) * ev + sv * xi[1];
-        s.omega[i] = w_F + (s.omega[i] - w_F) * ew + sw * xi[2];
-      } else {
-        s.vx[i] = ux + (s.vx[i] - ux) * ev;
-        s.vy[i] = uy + (s.vy[i] - uy) * ev;
-        s.omega[i] = w_F + (s.omega[i] - w_F) * ew;
-      }
-    }
+    };
+    if (linear)
+      scene.for_blocks(n, relax_in_plane);
+    else
+      relax_in_plane(0, n, 0);
   }
   void prime(Scene& scene) {
     rate_.assign(scene.history.size(), 0.0);
@@ -526,8 +517,15 @@ class Verlet final : public Integrator {
   double dt_, m_, I_;
   bool exact_drag_, gjf_;
   int refine_;
-  // drag: gjf scratch: the new velocities' first part, the noise, the flow.
-  std::vector<double> vp_, xi_, ux_, uy_;
+  // drag: gjf scratch: the new velocities' first part, the flow, and each
+  // block's part of the motion: the largest |v - u|^2 in the plane and
+  // v_z^2, the lowest and highest y.
+  std::vector<double> vp_, ux_, uy_;
+  struct MotionPart {
+    double v2 = 0, vz2 = 0, y_lo = std::numeric_limits<double>::infinity(),
+           y_hi = -std::numeric_limits<double>::infinity();
+  };
+  std::vector<MotionPart> partials_;
   // The motion of the state (refine > 0), from drag: gjf's last pass.
   ode::Motion motion_;
   bool motion_valid_ = false;

@@ -1,9 +1,11 @@
 // Thread-count independence of the force loop (framework/engine/scene.cpp): with
-// N >= 512 the pair rows are shared among the OpenMP threads, each summing into
-// its own buffer, and the buffers are added in thread order. A run is then
-// bit-reproducible at a given thread count and differs across thread counts by
-// round-off only: each particle's force is the same set of terms summed in
-// another order, a difference of a few eps of the largest term.
+// N >= 512 the particles are cut into chunks of equal pair-loop cost, each
+// chunk's pairs are summed apart (what they add to later chunks into a
+// spill), and the spills are added in chunk order; the threads take runs of
+// chunks by their measured speed. A run is then bit-reproducible at a given
+// thread count, whichever thread took which chunk, and differs across thread
+// counts by round-off only: each particle's force is the same set of terms
+// summed in another order, a difference of a few eps of the largest term.
 #include <doctest/doctest.h>
 #include <fmt/format.h>
 #include <sys/wait.h>
@@ -115,6 +117,36 @@ TEST_CASE("threads: the same thread count twice gives bit-identical runs") {
     CHECK(a.max_contacts > 0);  // contacts (and spring histories) took part
     CHECK(identical(a, b));
   }
+}
+
+TEST_CASE("threads: the forces do not depend on how the threads share the chunks") {
+#ifdef _OPENMP
+  ThreadCount tc(2);
+  const Scenario sc = parse_scenario(kCell, "<threads>");
+  auto scene = Scene::build(compose(sc));
+  auto in = Registry::global().make<Integrator>(sc.integrator_kind, sc.integrator, sc.medium);
+  for (int k = 1; k <= kSteps; ++k) in->advance_to(*scene, k * kDt);
+  REQUIRE(!scene->contacts().empty());
+  const std::size_t n = scene->state.size();
+  // Even, and far to either side: each thread's block differs.
+  const std::vector<std::vector<double>> shares{{1, 1}, {30, 1}, {1, 30}};
+  std::vector<Forces> f(shares.size());
+  std::vector<std::size_t> split;
+  for (std::size_t k = 0; k < shares.size(); ++k) {
+    scene->share_chunks(n, shares[k]);
+    split.push_back(scene->blocks(n, 2)[1]);
+    std::vector<double> rate(scene->history.size());
+    scene->compute(scene->state, scene->history.data(), f[k], rate.data());
+  }
+  CHECK(split[1] > split[0]);
+  CHECK(split[2] < split[0]);
+  for (std::size_t k = 1; k < shares.size(); ++k) {
+    CAPTURE(k);
+    CHECK((f[k].fx == f[0].fx).all());
+    CHECK((f[k].fy == f[0].fy).all());
+    CHECK((f[k].torque == f[0].torque).all());
+  }
+#endif
 }
 
 TEST_CASE("threads: 1 and 2 threads agree up to round-off after 100 steps") {

@@ -5,12 +5,14 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 #ifdef _OPENMP
 #include <omp.h>
 #else
 // Built without OpenMP (COAGULUM_OPENMP=OFF) the parallel regions are one thread's.
 static int omp_get_thread_num() { return 0; }
 static int omp_get_num_threads() { return 1; }
+static double omp_get_wtime() { return 0; }
 #endif
 
 #include "framework/api/error.hpp"
@@ -249,6 +251,81 @@ void Scene::particle_forces(const State& s, std::size_t begin, std::size_t end, 
   }
 }
 
+int Scene::threads_for(std::size_t n) const {
+#ifdef _OPENMP
+  return n >= 512 ? omp_get_max_threads() : 1;
+#else
+  (void)n;
+  return 1;
+#endif
+}
+
+const std::vector<std::size_t>& Scene::blocks(std::size_t n, int threads) const {
+  const auto team = static_cast<std::size_t>(threads);
+  if (cut_n_ != n || cut_threads_ != threads || cut_version_ != row_cost_version_) {
+    const std::size_t chunks = team == 1 ? 1 : std::min(n, team * kChunksPerThread);
+    chunk_cut_.assign(chunks + 1, n);
+    chunk_cut_[0] = 0;
+    // By the rows' cost (a pair in contact costs many pairs out of contact),
+    // so that the cut, and with it the sums, depend only on the state;
+    // evenly where the costs are of another state.
+    const bool costed = row_cost_.size() == n + 1;
+    for (std::size_t k = 1; k < chunks; ++k) {
+      if (!costed) {
+        chunk_cut_[k] = n * k / chunks;
+        continue;
+      }
+      const double goal = row_cost_.back() * static_cast<double>(k) / static_cast<double>(chunks);
+      chunk_cut_[k] = static_cast<std::size_t>(
+          std::lower_bound(row_cost_.begin(), row_cost_.end(), goal) - row_cost_.begin());
+      chunk_cut_[k] = std::clamp(chunk_cut_[k], chunk_cut_[k - 1], n);
+    }
+    if (cut_threads_ != threads || team_cut_.size() != team + 1) {
+      speed_.assign(team, 1.0);
+      team_cut_.assign(team + 1, chunks);
+      for (std::size_t k = 0; k < team; ++k) team_cut_[k] = chunks * k / team;
+    }
+    cut_n_ = n;
+    cut_threads_ = threads;
+    cut_version_ = row_cost_version_;
+  }
+  cut_.resize(team + 1);
+  for (std::size_t k = 0; k <= team; ++k) cut_[k] = chunk_cut_[team_cut_[k]];
+  return cut_;
+}
+
+void Scene::share_chunks(std::size_t n, const std::vector<double>& speeds) const {
+  blocks(n, static_cast<int>(speeds.size()));
+  speed_ = speeds;
+  balance_team();
+  balanced_at_ = rhs_evaluations_;
+}
+
+void Scene::balance_team() const {
+  const std::size_t team = speed_.size(), chunks = chunk_cut_.size() - 1;
+  if (team < 2 || chunks < team) return;
+  const std::size_t n = cut_n_;
+  const bool costed = row_cost_.size() == n + 1;
+  auto cost_to = [&](std::size_t c) {  // the cost of the chunks before c
+    const std::size_t i = chunk_cut_[c];
+    return costed ? row_cost_[i] : static_cast<double>(i);
+  };
+  double total_speed = 0;
+  for (const double v : speed_) total_speed += v;
+  // Thread k's run ends at the chunk boundary nearest its share of the cost,
+  // leaving at least one chunk to each thread after it.
+  double share = 0;
+  for (std::size_t k = 1; k < team; ++k) {
+    share += speed_[k - 1] / total_speed;
+    const double goal = share * cost_to(chunks);
+    std::size_t c = team_cut_[k - 1] + 1;
+    while (c + (team - k) < chunks &&
+           std::fabs(cost_to(c + 1) - goal) < std::fabs(cost_to(c) - goal))
+      ++c;
+    team_cut_[k] = c;
+  }
+}
+
 void Scene::compute(const State& s, const double* hist, Forces& f, double* hist_rate) const {
   ++rhs_evaluations_;
   const std::size_t n = s.size();
@@ -256,32 +333,38 @@ void Scene::compute(const State& s, const double* hist, Forces& f, double* hist_
   const bool pairs = has_pair_terms();
   if (pairs) ensure_neighbors(s);
   const std::size_t rows = !pairs ? 0 : dim_ == 3 ? neighbors3_.rows() : neighbors_.rows();
-  auto rows_into = [&](std::size_t begin, std::size_t end, Forces& out) {
-    if (dim_ == 3)
-      pair_rows<3>(s, begin, end, hist, hist_rate, out);
-    else
-      pair_rows<2>(s, begin, end, hist, hist_rate, out);
+  auto rows_into = [&](std::size_t begin, std::size_t end, Forces& out, Spill* spill) {
+    begin = std::min(begin, rows);
+    end = std::min(end, rows);
+    if (dim_ == 3) return pair_rows<3>(s, begin, end, hist, hist_rate, out, spill);
+    return pair_rows<2>(s, begin, end, hist, hist_rate, out, spill);
   };
-#ifdef _OPENMP
-  const int threads = n >= 512 ? omp_get_max_threads() : 1;
-#else
-  const int threads = 1;
-#endif
+  const int threads = threads_for(n);
   if (threads == 1) {
     f.reset(n, dim_);
     particle_forces(s, 0, n, f);
-    rows_into(0, rows, f);
+    f.approach = rows_into(0, rows, f, nullptr);
     f.approach.valid = true;
     return;
   }
-  // Each thread sums the pairs of a contiguous share of the rows into its own
-  // buffer; then each thread adds, for its share of the particles, the
-  // particle and wall forces and the buffers in thread order. A run is so
-  // reproducible at a given thread count and differs across thread counts
-  // only by round-off. The team may be smaller than asked for
-  // (OMP_THREAD_LIMIT, a nested region, dynamic adjustment): only the buffers
-  // of the threads that ran are added.
-  thread_forces_.resize(static_cast<std::size_t>(threads));
+  // Each chunk of the particles (blocks()) is done apart: its forces
+  // cleared, its particle and wall forces added and the pairs of its rows
+  // summed, straight into the forces of its own particles and into its
+  // spill for those of later chunks (a pair's second particle has the
+  // higher number; with the particles sorted in bands of y, few pairs reach
+  // across a cut). After a barrier each chunk adds the spills onto it in
+  // chunk order. The threads take their runs of chunks; the time each
+  // takes sets the runs of later evaluations.
+  const std::vector<std::size_t>& cut = blocks(n, threads);
+  const auto team = static_cast<std::size_t>(threads);
+  const std::size_t chunks = chunk_cut_.size() - 1;
+  const int width = dim_ == 3 ? 6 : 3;
+  spills_.resize(chunks);
+  for (std::size_t c = 0; c < chunks; ++c) {
+    spills_[c].chunk = c;
+    spills_[c].to.resize(chunks);
+  }
+  thread_seconds_.assign(team, 0.0);
   const auto n3 = static_cast<Eigen::Index>(dim_ == 3 ? n : 0);
   f.fx.resize(static_cast<Eigen::Index>(n));
   f.fy.resize(static_cast<Eigen::Index>(n));
@@ -289,59 +372,65 @@ void Scene::compute(const State& s, const double* hist, Forces& f, double* hist_
   f.fz.resize(n3);
   f.torque_x.resize(n3);
   f.torque_y.resize(n3);
+  const std::array<double*, 6> out{f.fx.data(), f.fy.data(),       f.torque.data(),
+                                   f.fz.data(), f.torque_x.data(), f.torque_y.data()};
+  auto own = [&](std::size_t c) {
+    const std::size_t lo = chunk_cut_[c], hi = chunk_cut_[c + 1];
+    for (int k = 0; k < width; ++k) std::fill(out[k] + lo, out[k] + hi, 0.0);
+    particle_forces(s, lo, hi, f);
+    Spill& sp = spills_[c];
+    for (auto& to : sp.to) to.clear();
+    sp.near = rows_into(lo, hi, f, &sp);
+  };
+  auto gather = [&](std::size_t u) {
+    for (std::size_t c = 0; c < u; ++c)
+      for (const SpillEntry& e : spills_[c].to[u])
+        for (int k = 0; k < width; ++k) out[k][e.j] += e.v[k];
+  };
 #pragma omp parallel num_threads(threads)
   {
     const auto me = static_cast<std::size_t>(omp_get_thread_num());
-    const auto team = static_cast<std::size_t>(omp_get_num_threads());
-    auto share = [&](std::size_t total, std::size_t k) { return total * k / team; };
-    // Rows shared by their cost (a pair in contact costs many pairs out of
-    // contact), from the contact list alone, so that the split and with it
-    // the sums depend only on the state.
-    auto row_cut = [&](std::size_t k) {
-      if (row_cost_.size() != rows + 1) return share(rows, k);
-      const double goal = row_cost_.back() * static_cast<double>(k) / static_cast<double>(team);
-      return static_cast<std::size_t>(std::lower_bound(row_cost_.begin(), row_cost_.end(), goal) -
-                                      row_cost_.begin());
-    };
-    Forces& mine = thread_forces_[me];
-    mine.reset(n, dim_);
-    rows_into(me == 0 ? 0 : row_cut(me), me + 1 == team ? rows : row_cut(me + 1), mine);
-#pragma omp barrier
-    if (me == 0) {
-      Approach a;
-      for (std::size_t t = 0; t < team; ++t) a.merge(thread_forces_[t].approach);
-      a.valid = true;
-      f.approach = a;
-    }
-    const std::size_t lo = share(n, me), hi = share(n, me + 1);
-    for (std::size_t i = lo; i < hi; ++i) f.fx[i] = f.fy[i] = f.torque[i] = 0;
-    if (n3 > 0)
-      for (std::size_t i = lo; i < hi; ++i) f.fz[i] = f.torque_x[i] = f.torque_y[i] = 0;
-    particle_forces(s, lo, hi, f);
-    for (std::size_t t = 0; t < team; ++t) {
-      const Forces& b = thread_forces_[t];
-      for (std::size_t i = lo; i < hi; ++i) {
-        f.fx[i] += b.fx[i];
-        f.fy[i] += b.fy[i];
-        f.torque[i] += b.torque[i];
+    if (static_cast<std::size_t>(omp_get_num_threads()) != team) {
+      // A smaller team than asked for (OMP_THREAD_LIMIT, a nested region):
+      // its first thread takes every chunk in turn.
+      if (me == 0) {
+        for (std::size_t c = 0; c < chunks; ++c) own(c);
+        for (std::size_t c = 0; c < chunks; ++c) gather(c);
       }
-      if (n3 > 0)
-        for (std::size_t i = lo; i < hi; ++i) {
-          f.fz[i] += b.fz[i];
-          f.torque_x[i] += b.torque_x[i];
-          f.torque_y[i] += b.torque_y[i];
-        }
+    } else {
+      const double t0 = omp_get_wtime();
+      for (std::size_t c = team_cut_[me]; c < team_cut_[me + 1]; ++c) own(c);
+      thread_seconds_[me] = omp_get_wtime() - t0;
+#pragma omp barrier
+      for (std::size_t c = team_cut_[me]; c < team_cut_[me + 1]; ++c) gather(c);
     }
+  }
+  Approach a;
+  for (const Spill& sp : spills_) a.merge(sp.near);
+  a.valid = true;
+  f.approach = a;
+  // The threads' speeds (cost per second, smoothed), and every so many
+  // evaluations their runs of chunks anew.
+  const bool costed = row_cost_.size() == n + 1;
+  for (std::size_t k = 0; k < team; ++k) {
+    const double cost = costed ? row_cost_[cut[k + 1]] - row_cost_[cut[k]]
+                               : static_cast<double>(cut[k + 1] - cut[k]);
+    if (thread_seconds_[k] > 0 && cost > 0)
+      speed_[k] = 0.8 * speed_[k] + 0.2 * cost / thread_seconds_[k];
+  }
+  if (rhs_evaluations_ - balanced_at_ >= 16) {
+    balanced_at_ = rhs_evaluations_;
+    balance_team();
   }
 }
 
 // The pairs of neighbour rows [begin, end): the joined normal force, and in
 // contact the contact sub-models with their history.
 template <int D>
-void Scene::pair_rows(const State& s, std::size_t begin, std::size_t end, const double* hist,
-                      double* hist_rate, Forces& f) const {
+Approach Scene::pair_rows(const State& s, std::size_t begin, std::size_t end, const double* hist,
+                          double* hist_rate, Forces& f, Spill* spill) const {
   static const double zeros[kMaxHistory] = {};
-  if (begin >= end) return;
+  if (begin >= end) return {};
   const NeighborList<D>& nl = list<D>();
   const std::uint32_t* base = nl.begin(0);
   const ContactConstants* cc = cm_ ? &cm_->constants() : nullptr;
@@ -358,6 +447,18 @@ void Scene::pair_rows(const State& s, std::size_t begin, std::size_t end, const 
   [[maybe_unused]] const double* z = D == 3 ? s.z.data() : nullptr;
   [[maybe_unused]] double* fz = D == 3 ? f.fz.data() : nullptr;
   [[maybe_unused]] const Box3 box3 = box3_at(s.t);
+  // The forces on a pair's second particle go straight into f, or for the
+  // particles of later chunks into the spill onto that chunk.
+  const std::size_t j_from =
+      spill ? chunk_cut_[spill->chunk + 1] : std::numeric_limits<std::size_t>::max();
+  auto spill_to = [&](std::size_t j, double a0, double a1, double a2, double a3, double a4,
+                      double a5) {
+    const auto u = static_cast<std::size_t>(
+        std::upper_bound(chunk_cut_.begin() + static_cast<std::ptrdiff_t>(spill->chunk) + 1,
+                         chunk_cut_.end(), j) -
+        chunk_cut_.begin() - 1);
+    spill->to[u].push_back({static_cast<std::uint32_t>(j), {a0, a1, a2, a3, a4, a5}});
+  };
   // The closest approaches met (Approach), in locals for the same reason.
   Approach near;
   for (std::size_t i = begin; i < end; ++i) {
@@ -383,11 +484,13 @@ void Scene::pair_rows(const State& s, std::size_t begin, std::size_t end, const 
         const double G = table(r2);
         fx[i] -= G * dx;
         fy[i] -= G * dy;
-        fx[j] += G * dx;
-        fy[j] += G * dy;
-        if constexpr (D == 3) {
-          fz[i] -= G * dz;
-          fz[j] += G * dz;
+        if constexpr (D == 3) fz[i] -= G * dz;
+        if (j < j_from) [[likely]] {
+          fx[j] += G * dx;
+          fy[j] += G * dy;
+          if constexpr (D == 3) fz[j] += G * dz;
+        } else {
+          spill_to(j, G * dx, G * dy, 0, G * dz, 0, 0);
         }
         continue;
       }
@@ -433,10 +536,14 @@ void Scene::pair_rows(const State& s, std::size_t begin, std::size_t end, const 
         const double ex = -Fn * nx + Ft * tx, ey = -Fn * ny + Ft * ty;  // on i
         fx[i] += ex;
         fy[i] += ey;
-        fx[j] -= ex;
-        fy[j] -= ey;
         tq[i] += Mi;
-        tq[j] += Mj;
+        if (j < j_from) [[likely]] {
+          fx[j] -= ex;
+          fy[j] -= ey;
+          tq[j] += Mj;
+        } else {
+          spill_to(j, -ex, -ey, Mj, 0, 0, 0);
+        }
       } else {
         // The tangential force acts at the contact point, l n from i and
         // -l n from j: the same couple l n x Ft on both.
@@ -446,19 +553,23 @@ void Scene::pair_rows(const State& s, std::size_t begin, std::size_t end, const 
         fx[i] += e.x;
         fy[i] += e.y;
         fz[i] += e.z;
-        fx[j] -= e.x;
-        fy[j] -= e.y;
-        fz[j] -= e.z;
         f.torque_x[i] += Mi.x;
         f.torque_y[i] += Mi.y;
         tq[i] += Mi.z;
-        f.torque_x[j] += Mj.x;
-        f.torque_y[j] += Mj.y;
-        tq[j] += Mj.z;
+        if (j < j_from) [[likely]] {
+          fx[j] -= e.x;
+          fy[j] -= e.y;
+          fz[j] -= e.z;
+          f.torque_x[j] += Mj.x;
+          f.torque_y[j] += Mj.y;
+          tq[j] += Mj.z;
+        } else {
+          spill_to(j, -e.x, -e.y, Mj.z, -e.z, Mj.x, Mj.y);
+        }
       }
     }
   }
-  f.approach.merge(near);
+  return near;
 }
 
 double Scene::contact_rate2(double h) const {
@@ -486,18 +597,15 @@ bool Scene::end_step_d() {
   const std::vector<std::uint32_t>& near_rows = nl.near_rows();
   const std::size_t n_near = near.size();
   // Three passes over the near entries (those that can be in contact), each
-  // thread over its own contiguous share: mark the entries in contact and
+  // thread over the entries of the rows of its block of particles (blocks(),
+  // as the force loop shares them): mark the entries in contact and
   // count them; place each thread's contacts after those of the threads
   // before it; then fill in contacts, histories (carried over through the
   // entry's slot, new ones at zero) and the projection of the springs. The
   // contacts come out in entry order at any thread count, exactly as one
   // thread makes them. Scratch storage is kept between steps.
   in_contact_.resize(n_near);
-#ifdef _OPENMP
-  const int threads = n_near >= 2048 ? omp_get_max_threads() : 1;
-#else
-  const int threads = 1;
-#endif
+  const int threads = threads_for(state.size());
   std::vector<std::size_t>& counts = end_step_counts_;
   counts.assign(static_cast<std::size_t>(threads) + 1, 0);
   std::vector<Contact>& now = next_contacts_;
@@ -592,11 +700,19 @@ bool Scene::end_step_d() {
     geom_cache_.resize(H > 0 ? total : 0);
     any_changed = fill(0, n_near, 0);
   } else {
+    const std::vector<std::size_t>& cut = blocks(state.size(), threads);
 #pragma omp parallel num_threads(threads) reduction(| : any_changed)
     {
       const auto me = static_cast<std::size_t>(omp_get_thread_num());
       const auto team = static_cast<std::size_t>(omp_get_num_threads());
-      const std::size_t lo = n_near * me / team, hi = n_near * (me + 1) / team;
+      // The entries of this thread's rows (a smaller team than asked for:
+      // even shares of the entries).
+      auto entry = [&](std::size_t k) {
+        if (team != static_cast<std::size_t>(threads)) return n_near * k / team;
+        return static_cast<std::size_t>(
+            std::lower_bound(near_rows.begin(), near_rows.end(), cut[k]) - near_rows.begin());
+      };
+      const std::size_t lo = me == 0 ? 0 : entry(me), hi = me + 1 == team ? n_near : entry(me + 1);
       counts[me + 1] = mark(lo, hi);
 #pragma omp barrier
 #pragma omp single
@@ -623,6 +739,7 @@ void Scene::update_row_cost() {
   // Prefix sums of the cost of each row: one, plus kContactCost per contact.
   constexpr double kContactCost = 10;
   const std::size_t n = state.size();
+  ++row_cost_version_;
   row_cost_.assign(n + 1, 0.0);
   for (const Contact& c : contacts_)
     if (c.i < n) row_cost_[c.i + 1] += kContactCost;

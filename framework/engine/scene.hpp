@@ -13,6 +13,10 @@
 #include "framework/engine/neighbors.hpp"
 #include "framework/engine/profile.hpp"
 
+#ifdef _OPENMP
+#include <omp.h>
+#endif
+
 namespace coagulum {
 
 // A pair in contact (h < h_x at the last accepted step) and where its history
@@ -69,6 +73,49 @@ class Scene {
   // The right-hand side: forces and torques at state s with history hist, and
   // the history rates (when hist_rate is not null). Counts one evaluation.
   void compute(const State& s, const double* hist, Forces& f, double* hist_rate) const;
+
+  // How the OpenMP threads share n particles: threads_for(n) of them (one
+  // below 512 particles). The particles are cut into chunks of about equal
+  // pair-loop cost (kChunksPerThread per thread, from the contact list
+  // alone: update_row_cost); thread k takes a contiguous run of chunks, the
+  // particles [cut[k], cut[k + 1]) of blocks(n, threads). The force loop
+  // sums each chunk's pairs apart and adds what they spill onto later
+  // chunks in chunk order, so the forces depend on the chunks alone, never
+  // on which thread took which: the runs follow the threads' measured speed
+  // (cores of unequal speed) and a run stays reproducible at a given thread
+  // count. The force loop, end_step and the integrators' per-particle
+  // passes all share the particles by blocks(), which keeps a particle's
+  // data with one core.
+  static constexpr std::size_t kChunksPerThread = 6;
+  int threads_for(std::size_t n) const;
+  const std::vector<std::size_t>& blocks(std::size_t n, int threads) const;
+  // Shares the chunks of n particles among `speeds.size()` threads by these
+  // speeds now, as measured ones would (they are measured anew from the next
+  // evaluation on): for tests and benchmarks of the balance.
+  void share_chunks(std::size_t n, const std::vector<double>& speeds) const;
+  // fn(lo, hi, k) for each block k of the particles [0, n), block k on
+  // thread k (serially with one thread, or when the team is smaller than
+  // asked for); returns the number of blocks.
+  template <class Fn>
+  int for_blocks(std::size_t n, Fn&& fn) const {
+    const int threads = threads_for(n);
+    const std::vector<std::size_t>& cut = blocks(n, threads);
+    if (threads == 1) {
+      fn(cut[0], cut[1], 0);
+      return 1;
+    }
+#ifdef _OPENMP
+#pragma omp parallel num_threads(threads)
+    {
+      const int me = omp_get_thread_num();
+      if (omp_get_num_threads() == threads)
+        fn(cut[me], cut[me + 1], me);
+      else if (me == 0)
+        for (int k = 0; k < threads; ++k) fn(cut[k], cut[k + 1], k);
+    }
+#endif
+    return threads;
+  }
 
   // Renumbers the particles so that neighbours in space are near in memory
   // (bands in y, by x within a band). Only before contacts exist.
@@ -153,9 +200,21 @@ class Scene {
   // box, Box2::nearest_image); in 3D it takes the images of Box3::separation.
   // The contact terms see Kinematics<D>: scalars along t and z in 2D,
   // vectors in the tangent plane and spins in 3D (MODEL.md §8).
+  // What a chunk's pairs add to the particles of later chunks: an entry per
+  // write (fx, fy, torque, fz, torque_x, torque_y), by the chunk written to.
+  struct SpillEntry {
+    std::uint32_t j;
+    double v[6];
+  };
+  struct Spill {
+    std::size_t chunk = 0;
+    std::vector<std::vector<SpillEntry>> to;  // per chunk
+    Approach near;
+  };
+  // Returns the closest approaches met.
   template <int D>
-  void pair_rows(const State& s, std::size_t begin, std::size_t end, const double* hist,
-                 double* hist_rate, Forces& f) const;
+  Approach pair_rows(const State& s, std::size_t begin, std::size_t end, const double* hist,
+                     double* hist_rate, Forces& f, Spill* spill) const;
   template <int D>
   bool end_step_d();
   template <int D>
@@ -205,7 +264,19 @@ class Scene {
   // Prefix sums of the pair loop's cost per neighbour row, from the contact
   // list (update_row_cost): how the threads share the rows.
   std::vector<double> row_cost_;
+  std::uint64_t row_cost_version_ = 0;
   void update_row_cost();
+  // blocks(): the chunks (particle cuts), the runs of chunks of the
+  // threads (chunk cuts), the particle cuts of the threads, what they were
+  // made for, and the threads' measured speeds (cost per second).
+  mutable std::vector<std::size_t> chunk_cut_, team_cut_, cut_;
+  mutable std::size_t cut_n_ = 0;
+  mutable int cut_threads_ = 0;
+  mutable std::uint64_t cut_version_ = ~std::uint64_t{0};
+  mutable std::vector<double> speed_;
+  mutable std::uint64_t balanced_at_ = 0;
+  // Sets the threads' runs of chunks by their speeds.
+  void balance_team() const;
   std::vector<std::size_t> end_step_counts_;
   Box2 box_;
   Box3 box3_;
@@ -215,7 +286,8 @@ class Scene {
   static constexpr int kMaxHistory = 16;
   mutable NeighborList<2> neighbors_;
   mutable NeighborList<3> neighbors3_;
-  mutable std::vector<Forces> thread_forces_;  // rebuilt lazily for whatever state is evaluated
+  mutable std::vector<Spill> spills_;  // one per chunk
+  mutable std::vector<double> thread_seconds_;
 };
 
 }  // namespace coagulum

@@ -166,6 +166,18 @@ void StepGuard::check(const Scene& scene) {
   check_contacts_at(scene, h);
 }
 
+void StepGuard::check(const Scene& scene, const Approach& a) {
+  if (!a.valid) {
+    check(scene);
+    return;
+  }
+  check_walls(scene);
+  if (!(a.r2_contact_min < std::numeric_limits<double>::infinity())) return;
+  const double h = std::sqrt(a.r2_contact_min) - 2 * scene.medium().R_p;
+  if (!(h < h_scanned_)) return;
+  check_contacts_at(scene, h);
+}
+
 void StepGuard::check_walls(const Scene& scene) const {
   double H = 0;
   const double k = wall_stiffness_now(scene, H);

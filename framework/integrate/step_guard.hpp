@@ -57,6 +57,10 @@ class StepGuard {
   // compressed pair in contact when it lies deeper than the static scan
   // reached.
   void check(const Scene& scene);
+  // The same from the approach of the forces at the current state (`a`, as
+  // compute left it): its closest pair in contact instead of a pass over
+  // the contacts; a not valid `a` falls back to check(scene).
+  void check(const Scene& scene, const Approach& a);
   // refine > 0, before every step: the level k (the step dt / 2^k) for the
   // scene's state, whose forces' approach is `a`, no coarser than k_min.
   // Throws Error when even the finest level is too coarse, or when the step
