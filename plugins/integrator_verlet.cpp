@@ -73,9 +73,11 @@ class Verlet final : public Integrator {
                       t_target, t0, steps, dt_));
     const auto n = std::max<long long>(1, static_cast<long long>(steps));
     if (refine_ == 0) {
+      // The guard reads positions and the forces' approach alone.
+      open_kick_ = 0;
       for (long long k = 1; k <= n; ++k) {
         const bool last = k == n;
-        step(scene, last ? t_target : t0 + static_cast<double>(k) * dt_, last);
+        step(scene, last ? t_target : t0 + static_cast<double>(k) * dt_, last, true);
         guard_.check(scene, f_.approach);
       }
       return;
@@ -166,7 +168,11 @@ class Verlet final : public Integrator {
 
  private:
   // One step from the state's time to t_new (last: the end of advance_to).
-  void step(Scene& scene, double t_new, bool last) {
+  // fuse: unless last, the closing half-kick is left to the next step's
+  // first (open_kick_), which then makes both kicks in one pass, in the
+  // order and with the numbers of two passes: the velocities between
+  // the two are those of the half step, so only where nothing reads them.
+  void step(Scene& scene, double t_new, bool last, bool fuse = false) {
     if (gjf_) {
       if (scene.thermal())
         step_gjf<true>(scene, t_new, last);
@@ -177,19 +183,23 @@ class Verlet final : public Integrator {
     State& s = scene.state;
     const double dt = t_new - s.t;
     const double h = 0.5 * dt;
+    // The previous step's closing half-kick, when it was left to this one
+    // (the same forces: one pass).
+    const double open = open_kick_;
+    open_kick_ = 0;
     if (exact_drag_) {
-      kick<true>(scene, s, h, h);
+      kick<true>(scene, s, h, h, open);
       relax(scene, dt, steps_);
       drift(scene, s, h);
     } else {
-      kick<true>(scene, s, h, dt);
+      kick<true>(scene, s, h, dt, open);
     }
-    for (std::size_t k = 0; k < rate_.size(); ++k) scene.history[k] += dt * rate_[k];
     s.t = t_new;
-    scene.end_step();
-    rate_.resize(scene.history.size());
-    scene.compute(s, scene.history.data(), f_, rate_.data());
-    kick(scene, s, h);
+    scene.end_step_and_compute(f_, rate_, dt);
+    if (last || !fuse)
+      kick(scene, s, h);
+    else
+      open_kick_ = h;
     finish(s, last);
   }
   void finish(const State& s, bool last) {
@@ -309,11 +319,8 @@ class Verlet final : public Integrator {
         }
       }
     });
-    for (std::size_t k = 0; k < rate_.size(); ++k) scene.history[k] += dt * rate_[k];
     s.t = t_new;
-    scene.end_step();
-    rate_.resize(scene.history.size());
-    scene.compute(s, scene.history.data(), f_, rate_.data());
+    scene.end_step_and_compute(f_, rate_, dt);
     fx = f_.fx.data();
     fy = f_.fy.data();
     tq = f_.torque.data();
@@ -369,9 +376,12 @@ class Verlet final : public Integrator {
   // (each particle's updates in the order two passes would make them, so the
   // same numbers).
   template <bool Drift = false>
-  void kick(const Scene& scene, State& s, double h, double dt = 0) const {
+  // A half-kick h_open left open by the step before is made first.
+  void kick(const Scene& scene, State& s, double h, double dt = 0, double h_open = 0) const {
     const std::size_t n = s.size();
     const double a = h / m_, b = h / I_;
+    const bool open = h_open != 0;
+    const double a0 = h_open / m_, b0 = h_open / I_;
     double* x = s.x.data();
     double* y = s.y.data();
     double* vx = s.vx.data();
@@ -383,6 +393,11 @@ class Verlet final : public Integrator {
     if (!s.three_d()) {
       scene.for_blocks(n, [&](std::size_t lo, std::size_t hi, int) {
         for (std::size_t i = lo; i < hi; ++i) {
+          if (open) {
+            vx[i] += a0 * fx[i];
+            vy[i] += a0 * fy[i];
+            w[i] += b0 * tq[i];
+          }
           vx[i] += a * fx[i];
           vy[i] += a * fy[i];
           w[i] += b * tq[i];
@@ -403,6 +418,14 @@ class Verlet final : public Integrator {
     const double* tqy = f_.torque_y.data();
     scene.for_blocks(n, [&](std::size_t lo, std::size_t hi, int) {
       for (std::size_t i = lo; i < hi; ++i) {
+        if (open) {
+          vx[i] += a0 * fx[i];
+          vy[i] += a0 * fy[i];
+          w[i] += b0 * tq[i];
+          vz[i] += a0 * fz[i];
+          wx[i] += b0 * tqx[i];
+          wy[i] += b0 * tqy[i];
+        }
         vx[i] += a * fx[i];
         vy[i] += a * fy[i];
         w[i] += b * tq[i];
@@ -533,6 +556,7 @@ class Verlet final : public Integrator {
   Forces f_;
   std::vector<double> rate_;
   bool primed_ = false;
+  double open_kick_ = 0;  // a half-kick (its h) left to the next step
   ode::StepGuard guard_;
   std::uint64_t steps_ = 0;
 };

@@ -42,16 +42,20 @@ struct State {
 // How close the pairs of an evaluated state come (squared centre distances,
 // m^2): the nearest pair within the pair range that is not in contact, and
 // the most and the least compressed pairs in contact (infinite, or -infinite
-// for r2_contact_max, where there is none). valid: an evaluation filled it in.
+// for r2_contact_max, where there is none); and the smallest gap H between
+// a particle's surface and a wall (m; infinite where the scene has no wall
+// terms). valid: an evaluation filled it in.
 struct Approach {
   double r2_free = std::numeric_limits<double>::infinity();
   double r2_contact_min = std::numeric_limits<double>::infinity();
   double r2_contact_max = -std::numeric_limits<double>::infinity();
+  double wall_gap = std::numeric_limits<double>::infinity();
   bool valid = false;
   void merge(const Approach& o) {
     r2_free = std::min(r2_free, o.r2_free);
     r2_contact_min = std::min(r2_contact_min, o.r2_contact_min);
     r2_contact_max = std::max(r2_contact_max, o.r2_contact_max);
+    wall_gap = std::min(wall_gap, o.wall_gap);
   }
 };
 

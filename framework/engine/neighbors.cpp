@@ -4,6 +4,9 @@
 
 #include <algorithm>
 #include <cmath>
+#ifdef _OPENMP
+#include <omp.h>
+#endif
 
 namespace coagulum {
 
@@ -20,7 +23,8 @@ void NeighborList<D>::configure(double r_cut, double skin, const Box<D>& box, do
 }
 
 template <int D>
-bool NeighborList<D>::stale(double t, const Points& p, std::size_t n) const {
+bool NeighborList<D>::stale(double t, const Points& p, std::size_t n,
+                            const std::vector<std::size_t>* blocks) const {
   if (start_.empty() || n != p0_[0].size()) return true;
   const double dt = t - t0_;
   if (dt < 0) return true;  // a state from before the build
@@ -33,17 +37,39 @@ bool NeighborList<D>::stale(double t, const Points& p, std::size_t n) const {
   const Points now = p;
   Points then;
   for (int k = 0; k < D; ++k) then[k] = p0_[k].data();
-  const auto m = static_cast<std::ptrdiff_t>(n);
-  double m2 = 0;
-#pragma omp parallel for reduction(max : m2) schedule(static) if (m >= 512)
-  for (std::ptrdiff_t i = 0; i < m; ++i) {
-    const double dx = now[0][i] - then[0][i] - shear * then[1][i] - drift;
-    double d2 = dx * dx;
-    for (int k = 1; k < D; ++k) {
-      const double d = now[k][i] - then[k][i];
-      d2 += d * d;
+  // The largest squared displacement from the affine motion over [lo, hi).
+  auto largest = [&](std::size_t lo, std::size_t hi) {
+    double m2 = 0;
+    for (std::size_t i = lo; i < hi; ++i) {
+      const double dx = now[0][i] - then[0][i] - shear * then[1][i] - drift;
+      double d2 = dx * dx;
+      for (int k = 1; k < D; ++k) {
+        const double d = now[k][i] - then[k][i];
+        d2 += d * d;
+      }
+      m2 = std::max(m2, d2);
     }
-    m2 = std::max(m2, d2);
+    return m2;
+  };
+  double m2 = 0;
+  const std::size_t team = blocks && blocks->size() > 2 ? blocks->size() - 1 : 1;
+  if (team == 1) {
+    m2 = largest(0, n);
+  } else {
+#ifdef _OPENMP
+    const std::vector<std::size_t>& cut = *blocks;
+#pragma omp parallel num_threads(static_cast <int>(team)) reduction(max : m2)
+    {
+      const auto me = static_cast<std::size_t>(omp_get_thread_num());
+      const auto got = static_cast<std::size_t>(omp_get_num_threads());
+      if (got == team)
+        m2 = largest(cut[me], cut[me + 1]);
+      else if (me == 0)
+        m2 = largest(0, n);
+    }
+#else
+    m2 = largest(0, n);
+#endif
   }
   return 2 * std::sqrt(m2) + std::fabs(shear) * (r_cut_ + skin_) > skin_;
 }

@@ -41,8 +41,11 @@ class NeighborList {
   // The box of the next build (a sheared box at its current offset), the
   // list kept until then.
   void set_box(const Box<D>& box) { box_ = box; }
-  // Whether the list may miss a pair of the n points p at time t.
-  bool stale(double t, const Points& p, std::size_t n) const;
+  // Whether the list may miss a pair of the n points p at time t. With
+  // `blocks` (cuts of [0, n), as Scene::blocks gives them) and OpenMP, thread
+  // k measures the points [blocks[k], blocks[k + 1]).
+  bool stale(double t, const Points& p, std::size_t n,
+             const std::vector<std::size_t>* blocks = nullptr) const;
   void build(double t, const Points& p, std::size_t n);
   void ensure(double t, const Points& p, std::size_t n) {
     if (stale(t, p, n)) build(t, p, n);

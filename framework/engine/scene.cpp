@@ -153,15 +153,21 @@ void Scene::set_exact_drag(bool on) {
 }
 
 void Scene::ensure_neighbors(const State& s) const {
-  if (dim_ == 3) {
+  // The displacements measured by the threads' blocks of particles.
+  const std::vector<std::size_t>& cut = blocks(s.size(), threads_for(s.size()));
+  if (neighbors_checked_) {
+    // end_step_and_compute: end_step checked the list at this very state.
+  } else if (dim_ == 3) {
     const NeighborList<3>::Points p{s.x.data(), s.y.data(), s.z.data()};
-    if (neighbors3_.stale(s.t, p, s.size())) {
+    if (neighbors3_.stale(s.t, p, s.size(), &cut)) {
       // A sheared box's images move: the list is built at the offset of now.
       if (box3_.sheared()) neighbors3_.set_box(box3_at(s.t));
       neighbors3_.build(s.t, p, s.size());
     }
-  } else
-    neighbors_.ensure(s);
+  } else {
+    const NeighborList<2>::Points p{s.x.data(), s.y.data()};
+    if (neighbors_.stale(s.t, p, s.size(), &cut)) neighbors_.build(s.t, p, s.size());
+  }
   if (slots_build_ == neighbor_builds()) return;
   slots_build_ = neighbor_builds();
   auto remap = [&](const auto& nl) {
@@ -239,16 +245,19 @@ Kinematics<3> kinematics3(const State& s, std::size_t i, std::size_t j, const Ve
 }
 }  // namespace
 
-void Scene::particle_forces(const State& s, std::size_t begin, std::size_t end, Forces& f) const {
+double Scene::particle_forces(const State& s, std::size_t begin, std::size_t end, Forces& f) const {
   for (const ParticleTerm* t : force_particle_terms_) t->add_block(s, begin, end, *domain_, f);
+  double gap = std::numeric_limits<double>::infinity();
   for (const auto& term : wall_terms_) {
     const double range = term->range();
     for (const Wall& w : walls_)
       for (std::size_t i = begin; i < end; ++i) {
         const double H = w.side * (s.y[i] - w.y) - medium_.R_p;
+        gap = std::min(gap, H);
         if (H < range) f.fy[i] += w.side * term->force(H);
       }
   }
+  return gap;
 }
 
 int Scene::threads_for(std::size_t n) const {
@@ -342,8 +351,9 @@ void Scene::compute(const State& s, const double* hist, Forces& f, double* hist_
   const int threads = threads_for(n);
   if (threads == 1) {
     f.reset(n, dim_);
-    particle_forces(s, 0, n, f);
+    const double gap = particle_forces(s, 0, n, f);
     f.approach = rows_into(0, rows, f, nullptr);
+    f.approach.wall_gap = gap;
     f.approach.valid = true;
     return;
   }
@@ -377,10 +387,11 @@ void Scene::compute(const State& s, const double* hist, Forces& f, double* hist_
   auto own = [&](std::size_t c) {
     const std::size_t lo = chunk_cut_[c], hi = chunk_cut_[c + 1];
     for (int k = 0; k < width; ++k) std::fill(out[k] + lo, out[k] + hi, 0.0);
-    particle_forces(s, lo, hi, f);
+    const double gap = particle_forces(s, lo, hi, f);
     Spill& sp = spills_[c];
     for (auto& to : sp.to) to.clear();
     sp.near = rows_into(lo, hi, f, &sp);
+    sp.near.wall_gap = gap;
   };
   auto gather = [&](std::size_t u) {
     for (std::size_t c = 0; c < u; ++c)
@@ -583,6 +594,35 @@ double Scene::contact_rate2(double h) const {
 
 bool Scene::end_step() { return dim_ == 3 ? end_step_d<3>() : end_step_d<2>(); }
 
+bool Scene::end_step_and_compute(Forces& f, std::vector<double>& hist_rate, double dt) {
+  if (hist_rate.size() == history.size() && profile_->contact()) {
+    advance_rate_ = hist_rate.data();
+    advance_dt_ = dt;
+  } else {
+    for (std::size_t k = 0; k < std::min(history.size(), hist_rate.size()); ++k)
+      history[k] += dt * hist_rate[k];
+  }
+  bool changed;
+  try {
+    changed = end_step();
+  } catch (...) {
+    advance_rate_ = nullptr;
+    throw;
+  }
+  advance_rate_ = nullptr;
+  hist_rate.resize(history.size());
+  // end_step checks the list only when there are contacts to keep.
+  neighbors_checked_ = profile_->contact() != nullptr;
+  try {
+    compute(state, history.data(), f, hist_rate.data());
+  } catch (...) {
+    neighbors_checked_ = false;
+    throw;
+  }
+  neighbors_checked_ = false;
+  return changed;
+}
+
 template <int D>
 bool Scene::end_step_d() {
   const ContactModel* cm = profile_->contact();
@@ -642,10 +682,16 @@ bool Scene::end_step_d() {
       const std::size_t i = near_rows[e], j = base[near[e]];
       Contact c{static_cast<std::uint32_t>(i), static_cast<std::uint32_t>(j), k * H};
       double* hp0 = hist.data() + c.offset;
-      if (slot >= 0)
-        std::copy(history.begin() + static_cast<std::ptrdiff_t>(slot * H),
-                  history.begin() + static_cast<std::ptrdiff_t>((slot + 1) * H), hp0);
-      else {
+      if (slot >= 0) {
+        // Carried over, advanced over the step first (end_step_and_compute).
+        const double* from = history.data() + static_cast<std::size_t>(slot) * H;
+        if (advance_rate_) {
+          const double* rate = advance_rate_ + static_cast<std::size_t>(slot) * H;
+          for (std::size_t q = 0; q < H; ++q) hp0[q] = from[q] + advance_dt_ * rate[q];
+        } else {
+          std::copy(from, from + H, hp0);
+        }
+      } else {
         std::fill(hp0, hp0 + H, 0.0);
         changed = true;
       }

@@ -74,6 +74,14 @@ class Scene {
   // the history rates (when hist_rate is not null). Counts one evaluation.
   void compute(const State& s, const double* hist, Forces& f, double* hist_rate) const;
 
+  // The history advanced by dt times hist_rate (the rates of the last
+  // evaluation, as laid out for the current contacts) as end_step carries it
+  // over, end_step, then compute at the scene's own state (the state
+  // untouched in between), the new history rates into hist_rate (sized to
+  // the history end_step leaves): one pass each over the history and the
+  // particles fewer than the three calls. Returns end_step's answer.
+  bool end_step_and_compute(Forces& f, std::vector<double>& hist_rate, double dt);
+
   // How the OpenMP threads share n particles: threads_for(n) of them (one
   // below 512 particles). The particles are cut into chunks of about equal
   // pair-loop cost (kChunksPerThread per thread, from the contact list
@@ -224,10 +232,17 @@ class Scene {
     else
       return neighbors_;
   }
-  // Particle (fluid) and wall forces on particles [begin, end), added to f.
-  void particle_forces(const State& s, std::size_t begin, std::size_t end, Forces& f) const;
+  // Particle (fluid) and wall forces on particles [begin, end), added to f;
+  // returns their smallest wall gap (infinite without wall terms).
+  double particle_forces(const State& s, std::size_t begin, std::size_t end, Forces& f) const;
   // The neighbour list for state s, with pair_slot_ matching it.
   void ensure_neighbors(const State& s) const;
+  // Set by end_step_and_compute between its two calls: the list end_step
+  // checked is that of the state compute evaluates.
+  mutable bool neighbors_checked_ = false;
+  // Set by end_step_and_compute for end_step: the history's rates and step.
+  const double* advance_rate_ = nullptr;
+  double advance_dt_ = 0;
   template <class Visit>
   void for_each_pair(const State& s, double range, Visit&& visit) const;
 

@@ -171,7 +171,13 @@ void StepGuard::check(const Scene& scene, const Approach& a) {
     check(scene);
     return;
   }
-  check_walls(scene);
+  if (a.wall_gap < std::numeric_limits<double>::infinity()) {
+    const double k = wall_stiffness_at(scene, a.wall_gap);
+    if (k > 0 && dt_ * std::sqrt(k / scene.medium().mass()) > max_)
+      refuse(std::sqrt(k / scene.medium().mass()),
+             fmt::format("wall stiffness {:.3g} N/m at gap {:.3g} m", k, a.wall_gap),
+             scene.state.t);
+  }
   if (!(a.r2_contact_min < std::numeric_limits<double>::infinity())) return;
   const double h = std::sqrt(a.r2_contact_min) - 2 * scene.medium().R_p;
   if (!(h < h_scanned_)) return;

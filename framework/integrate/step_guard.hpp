@@ -58,8 +58,9 @@ class StepGuard {
   // reached.
   void check(const Scene& scene);
   // The same from the approach of the forces at the current state (`a`, as
-  // compute left it): its closest pair in contact instead of a pass over
-  // the contacts; a not valid `a` falls back to check(scene).
+  // compute left it): its closest pair in contact and wall gap instead of
+  // passes over the contacts and the particles; a not valid `a` falls back
+  // to check(scene).
   void check(const Scene& scene, const Approach& a);
   // refine > 0, before every step: the level k (the step dt / 2^k) for the
   // scene's state, whose forces' approach is `a`, no coarser than k_min.
