@@ -1,18 +1,18 @@
 # coagulum 0.1.0: results of a run
 scenario: {value: paper_fig3, unit: "-"}
-complete: {value: false, unit: "-", note: stopped by a signal; continue with --resume}
-stop_reason: {value: signal, unit: "-", note: stopped by a signal; continue with --resume}
+complete: {value: true, unit: "-"}
+stop_reason: {value: t_end, unit: "-", note: reached run.t_end}
 N: {value: 3084, unit: "-", note: particles}
 t_end: {value: 0.001, unit: s}
-t_reached: {value: 0.00080168000000000004, unit: s, note: simulated time reached}
-strain_reached: {value: 80.168000000000006, unit: "-", note: G t_reached}
-samples: {value: 20043, unit: "-"}
-steps: {value: 801680, unit: "-", note: accepted integrator steps}
-rhs_evaluations: {value: 801681, unit: "-"}
-wall_time: {value: 84.857872510000007, unit: s}
-output_time: {value: 10.629734387999937, unit: s, note: "of it, in the per-sample analysis, trajectory and checkpoints (this session)"}
-sim_rate: {value: 9.447326173603124e-06, unit: s s^-1, note: simulated per wall second}
-steps_per_s: {value: 9447.3261736031236, unit: s^-1}
+t_reached: {value: 0.001, unit: s, note: simulated time reached}
+strain_reached: {value: 100, unit: "-", note: G t_reached}
+samples: {value: 25001, unit: "-"}
+steps: {value: 1000000, unit: "-", note: accepted integrator steps}
+rhs_evaluations: {value: 1000002, unit: "-"}
+wall_time: {value: 101.984368909, unit: s}
+output_time: {value: 10.96730727400003, unit: s, note: "of it, in the per-sample analysis, trajectory and checkpoints (this session)"}
+sim_rate: {value: 9.8054242105698936e-06, unit: s s^-1, note: simulated per wall second}
+steps_per_s: {value: 9805.4242105698922, unit: s^-1}
 threads: {value: 1, unit: "-"}
 contacts: {value: 0, unit: "-", note: final}
 h_bond: {value: 2.4973769950433321e-10, unit: m, note: bond threshold on the surface gap}
