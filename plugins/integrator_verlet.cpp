@@ -374,71 +374,52 @@ class Verlet final : public Integrator {
   }
   // v += h F/m, w += h M/I; with Drift, then x += dt v in the same pass
   // (each particle's updates in the order two passes would make them, so the
-  // same numbers).
+  // same numbers). A half-kick h_open left open by the step before is made
+  // first, as its own addition.
   template <bool Drift = false>
-  // A half-kick h_open left open by the step before is made first.
   void kick(const Scene& scene, State& s, double h, double dt = 0, double h_open = 0) const {
     const std::size_t n = s.size();
     const double a = h / m_, b = h / I_;
-    const bool open = h_open != 0;
     const double a0 = h_open / m_, b0 = h_open / I_;
-    double* x = s.x.data();
-    double* y = s.y.data();
-    double* vx = s.vx.data();
-    double* vy = s.vy.data();
-    double* w = s.omega.data();
-    const double* fx = f_.fx.data();
-    const double* fy = f_.fy.data();
-    const double* tq = f_.torque.data();
-    if (!s.three_d()) {
-      scene.for_blocks(n, [&](std::size_t lo, std::size_t hi, int) {
-        for (std::size_t i = lo; i < hi; ++i) {
-          if (open) {
-            vx[i] += a0 * fx[i];
-            vy[i] += a0 * fy[i];
-            w[i] += b0 * tq[i];
-          }
-          vx[i] += a * fx[i];
-          vy[i] += a * fy[i];
-          w[i] += b * tq[i];
-          if constexpr (Drift) {
-            x[i] += dt * vx[i];
-            y[i] += dt * vy[i];
-          }
-        }
-      });
-      return;
-    }
-    double* z = s.z.data();
-    double* vz = s.vz.data();
-    double* wx = s.omega_x.data();
-    double* wy = s.omega_y.data();
-    const double* fz = f_.fz.data();
-    const double* tqx = f_.torque_x.data();
-    const double* tqy = f_.torque_y.data();
+    const bool three = s.three_d();
+    // One component per loop over distinct arrays, which the compiler
+    // vectorises.
+    auto one = [&](double* v, const double* F, double* q, double c0, double c, std::size_t lo,
+                   std::size_t hi) {
+      if (h_open != 0)
+        kick_component<true, Drift>(v, F, q, c0, c, dt, lo, hi);
+      else
+        kick_component<false, Drift>(v, F, q, c0, c, dt, lo, hi);
+    };
     scene.for_blocks(n, [&](std::size_t lo, std::size_t hi, int) {
-      for (std::size_t i = lo; i < hi; ++i) {
-        if (open) {
-          vx[i] += a0 * fx[i];
-          vy[i] += a0 * fy[i];
-          w[i] += b0 * tq[i];
-          vz[i] += a0 * fz[i];
-          wx[i] += b0 * tqx[i];
-          wy[i] += b0 * tqy[i];
-        }
-        vx[i] += a * fx[i];
-        vy[i] += a * fy[i];
-        w[i] += b * tq[i];
-        vz[i] += a * fz[i];
-        wx[i] += b * tqx[i];
-        wy[i] += b * tqy[i];
-        if constexpr (Drift) {
-          x[i] += dt * vx[i];
-          y[i] += dt * vy[i];
-          z[i] += dt * vz[i];
-        }
+      one(s.vx.data(), f_.fx.data(), s.x.data(), a0, a, lo, hi);
+      one(s.vy.data(), f_.fy.data(), s.y.data(), a0, a, lo, hi);
+      if (three) one(s.vz.data(), f_.fz.data(), s.z.data(), a0, a, lo, hi);
+      // The spins drift nothing.
+      auto spin = [&](double* w, const double* M) {
+        if (h_open != 0)
+          kick_component<true, false>(w, M, nullptr, b0, b, 0, lo, hi);
+        else
+          kick_component<false, false>(w, M, nullptr, b0, b, 0, lo, hi);
+      };
+      spin(s.omega.data(), f_.torque.data());
+      if (three) {
+        spin(s.omega_x.data(), f_.torque_x.data());
+        spin(s.omega_y.data(), f_.torque_y.data());
       }
     });
+  }
+  // v += c0 F (Open), v += c F, then q += dt v (Drift), over [lo, hi).
+  template <bool Open, bool Drift>
+  static void kick_component(double* __restrict v, const double* __restrict F, double* __restrict q,
+                             double c0, double c, double dt, std::size_t lo, std::size_t hi) {
+    for (std::size_t i = lo; i < hi; ++i) {
+      double vi = v[i];
+      if constexpr (Open) vi += c0 * F[i];
+      vi += c * F[i];
+      v[i] = vi;
+      if constexpr (Drift) q[i] += dt * vi;
+    }
   }
   static void drift(const Scene& scene, State& s, double dt) {
     const std::size_t n = s.size();

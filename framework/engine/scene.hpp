@@ -202,12 +202,6 @@ class Scene {
   double kinetic_energy(const State& s) const;
 
  private:
-  // The pairs of neighbour rows [begin, end) into f, in D dimensions (one
-  // template for both). In 2D the loop keeps the box's period along x and its
-  // inverse as locals and images dx alone (the one periodic axis of a 2D
-  // box, Box2::nearest_image); in 3D it takes the images of Box3::separation.
-  // The contact terms see Kinematics<D>: scalars along t and z in 2D,
-  // vectors in the tangent plane and spins in 3D (MODEL.md §8).
   // What a chunk's pairs add to the particles of later chunks: an entry per
   // write (fx, fy, torque, fz, torque_x, torque_y), by the chunk written to.
   struct SpillEntry {
@@ -219,7 +213,14 @@ class Scene {
     std::vector<std::vector<SpillEntry>> to;  // per chunk
     Approach near;
   };
-  // Returns the closest approaches met.
+  // The pairs of neighbour rows [begin, end) into f, in D dimensions (one
+  // template for both). In 2D the loop keeps the box's period along x and its
+  // inverse as locals and images dx alone (the one periodic axis of a 2D
+  // box, Box2::nearest_image); in 3D it takes the images of Box3::separation.
+  // The contact terms see Kinematics<D>: scalars along t and z in 2D,
+  // vectors in the tangent plane and spins in 3D (MODEL.md §8).
+  // With a spill (the threaded loop, blocks()) the forces on the particles
+  // of later chunks go there. Returns the closest approaches met.
   template <int D>
   Approach pair_rows(const State& s, std::size_t begin, std::size_t end, const double* hist,
                      double* hist_rate, Forces& f, Spill* spill) const;
