@@ -305,6 +305,32 @@ class Verlet final : public Integrator {
     // along x at the old y; in 3D it has no z component and rotates about z
     // alone), with the particle's normals of the step; vp component-major.
     scene.for_blocks(n, [&](std::size_t lo, std::size_t hi, int) {
+      if constexpr (!Thermal) {
+        // Without noise one component per loop (x first: its flow is that
+        // at the old y), the same numbers in loops the compiler vectorises.
+        if (ux)
+          first_half<true>(tr, x, vx, vp, lo, hi,
+                           [&](std::size_t i) { return fx[i] + cv * ux[i]; });
+        else
+          first_half<true>(tr, x, vx, vp, lo, hi,
+                           [&](std::size_t i) { return fx[i] + cv * (G * y[i] + u0); });
+        if (uy)
+          first_half<true>(tr, y, vy, vp + n, lo, hi,
+                           [&](std::size_t i) { return fy[i] + cv * uy[i]; });
+        else
+          first_half<true>(tr, y, vy, vp + n, lo, hi,
+                           [&](std::size_t i) { return fy[i] + cv * 0.0; });
+        first_half<false>(ro, nullptr, w, vp + 2 * n, lo, hi,
+                          [&](std::size_t i) { return tq[i] + w_drag; });
+        if (three) {
+          first_half<true>(tr, z, vz, vp + 3 * n, lo, hi, [&](std::size_t i) { return fz[i]; });
+          first_half<false>(ro, nullptr, wx, vp + 4 * n, lo, hi,
+                            [&](std::size_t i) { return tqx[i]; });
+          first_half<false>(ro, nullptr, wy, vp + 5 * n, lo, hi,
+                            [&](std::size_t i) { return tqy[i]; });
+        }
+        return;
+      }
       double xi[6] = {};
       for (std::size_t i = lo; i < hi; ++i) {
         if constexpr (Thermal) noise->normals(step, static_cast<std::uint32_t>(i), xi, width);
@@ -366,6 +392,17 @@ class Verlet final : public Integrator {
     motion_ = {std::sqrt(all.v2 + all.vz2), all.y_lo, all.y_hi};
     motion_valid_ = true;
     finish(s, last);
+  }
+  // drag: gjf's first half of one component over [lo, hi) without noise:
+  // v and vp from the force force(i), and with HasQ the coordinate q moved.
+  template <bool HasQ, class Force>
+  static void first_half(const Gjf& g, double* __restrict q, double* __restrict v,
+                         double* __restrict vp, std::size_t lo, std::size_t hi,
+                         const Force& force) {
+    for (std::size_t i = lo; i < hi; ++i) {
+      const double dq = g.first(v[i], force(i), 0.0, vp[i]);
+      if constexpr (HasQ) q[i] += dq;
+    }
   }
   // The sum of every entry of the state: not finite when any is not.
   static double state_sum(const State& s) {
