@@ -121,6 +121,9 @@ class Scene {
       else if (me == 0)
         for (int k = 0; k < threads; ++k) fn(cut[k], cut[k + 1], k);
     }
+#else
+    // A caller built without OpenMP takes every block in turn.
+    for (int k = 0; k < threads; ++k) fn(cut[k], cut[k + 1], k);
 #endif
     return threads;
   }
