@@ -171,13 +171,8 @@ void StepGuard::check(const Scene& scene, const Approach& a) {
     check(scene);
     return;
   }
-  if (a.wall_gap < std::numeric_limits<double>::infinity()) {
-    const double k = wall_stiffness_at(scene, a.wall_gap);
-    if (k > 0 && dt_ * std::sqrt(k / scene.medium().mass()) > max_)
-      refuse(std::sqrt(k / scene.medium().mass()),
-             fmt::format("wall stiffness {:.3g} N/m at gap {:.3g} m", k, a.wall_gap),
-             scene.state.t);
-  }
+  if (a.wall_gap < std::numeric_limits<double>::infinity())
+    check_wall_stiffness(scene, wall_stiffness_at(scene, a.wall_gap), a.wall_gap);
   if (!(a.r2_contact_min < std::numeric_limits<double>::infinity())) return;
   const double h = std::sqrt(a.r2_contact_min) - 2 * scene.medium().R_p;
   if (!(h < h_scanned_)) return;
@@ -187,6 +182,10 @@ void StepGuard::check(const Scene& scene, const Approach& a) {
 void StepGuard::check_walls(const Scene& scene) const {
   double H = 0;
   const double k = wall_stiffness_now(scene, H);
+  check_wall_stiffness(scene, k, H);
+}
+
+void StepGuard::check_wall_stiffness(const Scene& scene, double k, double H) const {
   if (k == 0) return;
   const double w = std::sqrt(k / scene.medium().mass());
   // The message is made only for a step that is refused (this runs every step).

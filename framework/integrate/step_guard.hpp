@@ -77,6 +77,8 @@ class StepGuard {
   double omega_at(const Scene& scene, const Approach& a, double v, double w, double y_lo,
                   double y_hi, double dt, std::string* what) const;
   void check_walls(const Scene& scene) const;
+  // The wall stiffness k met at the smallest wall gap H.
+  void check_wall_stiffness(const Scene& scene, double k, double H) const;
   void check_contacts_at(const Scene& scene, double h) const;
   void refuse(double w, const std::string& what, double t) const;
   std::string who_;
