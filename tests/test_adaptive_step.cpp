@@ -195,6 +195,57 @@ TEST_CASE("refine: the sheared cell with contacts converges to the fine-step tra
   CHECK(e1 < 0.1 * e_fixed);
 }
 
+TEST_CASE("refine: the 3D sheared cell with contacts converges to the fine-step trajectory") {
+  // The same in 3D: 220 spheres in a 0.8 x 0.6 x 0.6 um shear_cell_3d at
+  // phi = 0.4 with the nine plug-ins and twisting at G = 6e5 s^-1 for
+  // 4e-7 s, the scheme of scenarios/paper_3d.yaml (drag: gjf, refine 3 at
+  // 1e-9 s) against a fixed step of 2.5e-11 s.
+  auto run = [&](const std::string& integrator, std::string* report = nullptr) {
+    Scenario sc = parse_scenario(
+        "scenario: t\nseed: 3\ndomain: { kind: shear_cell_3d, L: 0.8e-6, H: 0.6e-6, W: 0.6e-6, "
+        "phi: 0.4, G: 6e5 }\ninteractions:\n" +
+            kAll + "  twisting: {}\nintegrator: " + integrator + "\n",
+        "<test>");
+    auto scene = Scene::build(compose(sc), true);
+    auto in = integrator_of(sc);
+    in->advance_to(*scene, 4e-7);
+    if (report) *report = in->step_report();
+    return std::make_pair(scene->state, scene->contacts().size());
+  };
+  const auto [ref, ref_contacts] = run("{kind: verlet, dt: 2.5e-11, drag: gjf}");
+  REQUIRE(ref.three_d());
+  REQUIRE(ref.size() == 220);
+  auto dist = [&](const State& a) {
+    return std::sqrt(
+        ((a.x - ref.x).square() + (a.y - ref.y).square() + (a.z - ref.z).square()).maxCoeff());
+  };
+  std::string report;
+  const auto [s1, c1] = run("{kind: verlet, dt: 1e-9, drag: gjf, refine: 3}", &report);
+  const auto [s2, c2] = run("{kind: verlet, dt: 5e-10, drag: gjf, refine: 2}");
+  const auto [s_fixed, c_fixed] = run("{kind: verlet, dt: 2e-10, drag: exact, max_dt_omega: 1.5}");
+  const double e1 = dist(s1), e2 = dist(s2), e_fixed = dist(s_fixed);
+  CAPTURE(report);
+  CAPTURE(e1);
+  CAPTURE(e2);
+  CAPTURE(e_fixed);
+  CAPTURE(ref_contacts);
+  // Contacts formed, and the same ones in every run.
+  CHECK(ref_contacts >= 15);
+  CHECK(c1 == ref_contacts);
+  CHECK(c2 == ref_contacts);
+  // Measured: 3.1e-11 m at 1e-9 s (the guard takes dt / 4 for nearly every
+  // step: pairs pressed against the barrier at 1 nm), 3.1e-11 m at 5e-10 s,
+  // and 2.3e-9 m for drag: exact at a fixed 2e-10 s. In 3D the difference to
+  // the reference falls only like dt (1.4e-11 m at a fixed 2e-10 s, 9.6e-12 m
+  // at 1e-10 s, 4.2e-12 m between 2.5e-11 and 1.25e-11 s): it comes with the
+  // sliding term: without it (rolling alone changes nothing here, every spin
+  // being the fluid's) the difference falls like dt^2, 2.1e-13 m at 2e-10 s
+  // and 4.4e-14 m at 1e-10 s.
+  CHECK(e1 < 1e-10);
+  CHECK(e2 <= e1);
+  CHECK(e1 < 0.05 * e_fixed);
+}
+
 TEST_CASE("refine: a restored run steps exactly as the uninterrupted one") {
   const std::string yaml =
       "scenario: t\nseed: 4\ndomain: { kind: shear_cell_2d, L: 3e-6, phi: 0.4, G: 6e5 }\n"

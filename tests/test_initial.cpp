@@ -229,6 +229,116 @@ TEST_CASE("initial: seeds that cannot be placed are an error saying how many wer
   CHECK(contains(crowded, "60 of them given beforehand"));
 }
 
+// A 3D cell of spheres (the box 0.8 x 0.6 x 0.6 um) at volume fraction phi:
+// N = llround(phi L H W / (4/3 pi R^3)).
+std::string cell_3d(const std::string& kind, double phi, const std::string& initial) {
+  return fmt::format(
+      R"(scenario: initial_test_3d
+seed: 5
+domain: {{ kind: {}, L: 0.8e-6, H: 0.6e-6, W: 0.6e-6, phi: {}, G: 1.0e5, min_gap: 1e-9 }}
+interactions:
+  vdw:                {{ A_H: 1.3e-20, h_cut: 30e-9 }}
+  edl:                {{ psi0: -0.040, kappa_inv: 1e-9, h_cut: 30e-9 }}
+  jkr_shifted:        {{}}
+  normal_dissipation: {{ alpha_f: 0.34 }}
+  sliding:            {{ mu_f: 0.3 }}
+  rolling:            {{ theta_crit: 0.01 }}
+  stokes_drag:        {{}}
+  fluid_torque:       {{}}
+{}integrator: {{ kind: verlet, dt: 1e-10 }}
+run: {{ t_end: 2e-9, sample_dt: 1e-9 }}
+{}
+)",
+      kind, phi, kind == "shear_cell_3d" ? "  hydration_wall: { F0: 2e8, delta0: 3e-10 }\n" : "",
+      initial);
+}
+
+TEST_CASE("initial: seeded 3D starts - the aggregates asked for, walls or Lees-Edwards images") {
+  constexpr double L = 0.8e-6, H = 0.6e-6, W = 0.6e-6;
+  struct Case {
+    const char* kind;
+    double phi;  // 0.10: random sequential addition around the seeds; 0.40: the relaxation
+  };
+  for (const Case c :
+       {Case{"shear_cell_3d", 0.10}, Case{"shear_cell_3d", 0.40}, Case{"lees_edwards_3d", 0.40}}) {
+    CAPTURE(c.kind);
+    CAPTURE(c.phi);
+    const bool walls = std::string(c.kind) == "shear_cell_3d";
+    const std::string text = cell_3d(
+        c.kind, c.phi,
+        "initial: { kind: seeded, doublets: 3, triplets: 2, clusters: 1, cluster_size: 4 }");
+    const auto scene = start(text);
+    const State& s = scene->state;
+    REQUIRE(s.three_d());
+    const auto n = static_cast<std::size_t>(
+        std::llround(c.phi * L * H * W / (4.0 / 3.0 * M_PI * kR * kR * kR)));
+    REQUIRE(s.size() == n);
+    const double h_x = scene->profile().h_x();
+    const double h_pm = scene->profile().contact()->constants().h_primary_min;
+    // Every pair by hand at the nearest image of each periodic axis (the
+    // Lees-Edwards offset is zero at t = 0).
+    const auto near = [](double d, double period) { return d - period * std::round(d / period); };
+    std::size_t bonded = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+      if (walls) {
+        CHECK(s.y[i] - kR >= 1e-9 * (1 - 1e-9));
+        CHECK(H - s.y[i] - kR >= 1e-9 * (1 - 1e-9));
+      }
+      for (std::size_t j = i + 1; j < n; ++j) {
+        const double dx = near(s.x[i] - s.x[j], L), dz = near(s.z[i] - s.z[j], W);
+        const double dy = walls ? s.y[i] - s.y[j] : near(s.y[i] - s.y[j], H);
+        const double h = std::sqrt(dx * dx + dy * dy + dz * dz) - 2 * kR;
+        if (h < h_x) {
+          ++bonded;
+          CHECK(std::abs(h - h_pm) < 1e-15);
+        } else {
+          CHECK(h >= 1e-9 * (1 - 1e-9));
+        }
+      }
+    }
+    // A compact triplet is a triangle (3 bonds), four a tetrahedron (6).
+    CHECK(bonded == 3 * 1 + 2 * 3 + 1 * 6);
+    CHECK(scene->contacts().size() == bonded);
+    // The aggregate finder at t = 0: the seeds and nothing else.
+    BondGeometry g;
+    g.R_p = kR;
+    g.h_bond = h_x;
+    g.dim = 3;
+    g.box3 = scene->domain().box3();
+    std::vector<int> labels;
+    const ClusterStats st = find_aggregates(s.x, s.y, s.z, g, &labels);
+    std::map<int, int> size_of;
+    for (int l : labels) ++size_of[l];
+    std::map<int, int> by_size;
+    for (const auto& [l, m] : size_of) ++by_size[m];
+    CHECK(by_size[2] == 3);
+    CHECK(by_size[3] == 2);
+    CHECK(by_size[4] == 1);
+    CHECK(st.n_aggregates == 6);
+    CHECK(st.n_p == 3 * 2 + 2 * 3 + 4);
+    // The rest move with the fluid, seeds too (u = G (y - y0), spin -G/2 about z).
+    const double G = 1.0e5, y0 = walls ? kR : 0.5 * H;
+    for (std::size_t i = 0; i < n; ++i) {
+      CHECK(s.vx[i] == doctest::Approx(G * (s.y[i] - y0)).epsilon(1e-12));
+      CHECK(s.vy[i] == 0);
+      CHECK(s.vz[i] == 0);
+      CHECK(s.omega[i] == -0.5 * G);
+    }
+    // Reproducible from the seed.
+    const auto again = start(text);
+    CHECK((again->state.x == s.x).all());
+    CHECK((again->state.z == s.z).all());
+  }
+  // More seeds than room: the count named; too dense around them: the packing's reason.
+  const std::string over =
+      start_error(cell_3d("shear_cell_3d", 0.10, "initial: { kind: seeded, doublets: 30 }"));
+  CHECK(contains(over, "the seed aggregates hold 60 particles, more than the"));
+  const std::string dense =
+      start_error(cell_3d("lees_edwards_3d", 0.59, "initial: { kind: seeded, doublets: 20 }"));
+  CHECK(contains(dense, "initial: placing the particles around 20 seed aggregates (40 particles)"));
+  CHECK(contains(dense, "(40 of them given beforehand)"));
+}
+
 TEST_CASE("initial: a CSV start - with and without velocities") {
   test::TempDir dir;
   const auto placed = start(cell(""));

@@ -434,10 +434,6 @@ TEST_CASE("initial: kind file starts a 3D run from a 3D frame or a CSV with z") 
       std::string(test::kTiny) + fmt::format("initial: {{ kind: file, file: '{}' }}\n", z2),
       "<flat>"));
   CHECK(contains(m, "the header names the column 'z' of a 3D configuration"));
-
-  // Seed aggregates are placed in 2D only: a clear refusal.
-  m = start_error(tiny_3d("initial: { kind: seeded, doublets: 3 }\n"));
-  CHECK(contains(m, "seeded starts are placed only in 2D domains (shear_cell_2d)"));
 }
 
 TEST_CASE("the checks of a 3D state take z into account - overlaps and escapes") {

@@ -315,6 +315,22 @@ State read_initial_configuration(const Scenario& sc, const Scene& scene) {
   return s;
 }
 
+// The seed aggregates of `groups` placed in the box and put in s (resized to
+// them, in D dimensions); returns how many clusters there are.
+template <int D>
+std::size_t put_seeds(const Box<D>& box, double R, double min_gap, double bond,
+                      const std::vector<SeedGroup>& groups, std::uint64_t seed, State& s) {
+  const SeedPlacement<D> p = place_seeds<D>(box, R, min_gap, bond, groups, seeds_stream(seed));
+  s.resize(p.centres.size(), D);
+  for (std::size_t k = 0; k < p.centres.size(); ++k) {
+    const auto i = static_cast<Eigen::Index>(k);
+    s.x[i] = p.centres[k][0];
+    s.y[i] = p.centres[k][1];
+    if constexpr (D == 3) s.z[i] = p.centres[k][2];
+  }
+  return p.cluster_begin.size() - 1;
+}
+
 std::unique_ptr<Scene> build_scene(const Scenario& sc, Composition c, bool fresh) {
   const std::string kind = kind_of(sc);
   if (!fresh || kind == "random") return Scene::build(std::move(c), fresh);
@@ -327,13 +343,7 @@ std::unique_ptr<Scene> build_scene(const Scenario& sc, Composition c, bool fresh
     return scene;
   }
   // Seeded: the aggregates first, then the rest of the domain's particles
-  // around them; seeds are part of the count the domain's phi gives. Only
-  // in 2D so far.
-  if (d.dimension() != 2)
-    throw Error(fmt::format(
-        "{}: initial.kind: seeded starts are placed only in 2D domains (shear_cell_2d); domain "
-        "{} is {}D: start it with kind random or file",
-        sc.source, sc.domain_kind, d.dimension()));
+  // around them; seeds are part of the count the domain's phi gives.
   const ContactModel* cm = scene->profile().contact();
   if (!cm)
     throw Error(fmt::format(
@@ -359,28 +369,24 @@ std::unique_ptr<Scene> build_scene(const Scenario& sc, Composition c, bool fresh
         "{}: initial: the seed aggregates hold {} particles, more than the {} of the domain "
         "(domain.phi); ask for fewer seeds or raise domain.phi",
         sc.source, seeded, n));
-  const double R = sc.medium.R_p;
-  const double bond = 2 * R + cm->constants().h_primary_min;
-  SeedPlacement<2> p;
+  const double bond = 2 * sc.medium.R_p + cm->constants().h_primary_min;
+  State& s = scene->state;
+  std::size_t clusters = 0;
   try {
-    p = place_seeds<2>(d.box(), R, d.min_gap(), bond, groups, seeds_stream(seed));
+    const double R = sc.medium.R_p, gap = d.min_gap();
+    clusters = d.dimension() == 3 ? put_seeds<3>(d.box3(), R, gap, bond, groups, seed, s)
+                                  : put_seeds<2>(d.box(), R, gap, bond, groups, seed, s);
   } catch (const Error& e) {
     throw Error(fmt::format("{}: initial: {}", sc.source, e.what()));
   }
-  State& s = scene->state;
-  s.resize(p.centres.size());
-  for (std::size_t k = 0; k < p.centres.size(); ++k) {
-    s.x[static_cast<Eigen::Index>(k)] = p.centres[k][0];
-    s.y[static_cast<Eigen::Index>(k)] = p.centres[k][1];
-  }
   fluid_motion(d, s, 0);
   try {
-    d.initialize_around(s, p.centres.size(), seed);
+    d.initialize_around(s, s.size(), seed);
   } catch (const Error& e) {
     throw Error(
         fmt::format("{}: initial: placing the particles around {} seed aggregates ({} "
                     "particles): {}",
-                    sc.source, p.cluster_begin.size() - 1, p.centres.size(), e.what()));
+                    sc.source, clusters, seeded, e.what()));
   }
   scene->sort_spatially();
   scene->end_step();

@@ -40,6 +40,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <string>
 #include <utility>
 
 #include "framework/api/error.hpp"
@@ -83,9 +84,13 @@ class Relaxation {
     double energy;  // the sum of their squares, over the diameter squared
   };
 
-  Relaxation(const Box3& box, std::size_t n, double diameter)
+  // The first `fixed` ids are held where they are put: a pair of two of them
+  // is not a constraint, a pair of one with a free sphere moves the free one
+  // by the whole overlap, and the walls do not move them.
+  Relaxation(const Box3& box, std::size_t n, double diameter, std::size_t fixed)
       : box_(box),
         n_(n),
+        fixed_(fixed),
         diameter_(diameter),
         skin_(kSkin * diameter),
         max_cells_(2.0 * static_cast<double>(n) + 16),
@@ -108,6 +113,7 @@ class Relaxation {
     for (const Pair& q : pairs_) {
       Vec3& a = x[q.i];
       Vec3& b = x[q.j];
+      const double ha = q.fixed == 1 ? 0.0 : (q.fixed == 2 ? 1.0 : 0.5);
       const double s0 = b[0] - a[0] + q.shift[0], s1 = b[1] - a[1] + q.shift[1],
                    s2 = b[2] - a[2] + q.shift[2];
       const double r2 = s0 * s0 + s1 * s1 + s2 * s2;
@@ -117,23 +123,25 @@ class Relaxation {
       worst = std::max(worst, delta);
       energy += delta * delta;
       if (r > 0) {
-        const double h = 0.5 * omega * delta / r;
-        a[0] -= h * s0;
-        a[1] -= h * s1;
-        a[2] -= h * s2;
-        b[0] += h * s0;
-        b[1] += h * s1;
-        b[2] += h * s2;
+        const double h = omega * delta / r, h_a = ha * h, h_b = h - h_a;
+        a[0] -= h_a * s0;
+        a[1] -= h_a * s1;
+        a[2] -= h_a * s2;
+        b[0] += h_b * s0;
+        b[1] += h_b * s1;
+        b[2] += h_b * s2;
       } else {  // coincident centres: apart along an axis fixed by the pair
         const auto k = static_cast<std::size_t>((id_[q.i] + id_[q.j]) % 3);
-        a[k] -= 0.5 * delta;
-        b[k] += 0.5 * delta;
+        a[k] -= ha * delta;
+        b[k] += (1 - ha) * delta;
       }
     }
     for (int k = 0; k < 3; ++k) {
       if (!box_.walled(k)) continue;
       const double lo = box_.lo(k) + wc, hi = box_.hi(k) - wc;
-      for (Vec3& p : x_) {
+      for (std::size_t u = 0; u < n_; ++u) {
+        if (id_[u] < fixed_) continue;
+        Vec3& p = x_[u];
         const double out = p[k] < lo ? lo - p[k] : (p[k] > hi ? p[k] - hi : 0.0);
         if (out == 0) continue;
         worst = std::max(worst, out);
@@ -162,13 +170,16 @@ class Relaxation {
     const std::vector<std::uint32_t>& order = grid_.order();
     double pair2 = diameter_ * diameter_;
     grid_.for_each_candidate([&](std::size_t u, std::size_t v) {
+      if (id_[order[u]] < fixed_ && id_[order[v]] < fixed_) return;
       const Vec3 s = box_.separation(x_[order[u]], x_[order[v]]);
       pair2 = std::min(pair2, s[0] * s[0] + s[1] * s[1] + s[2] * s[2]);
     });
     double wall = std::numeric_limits<double>::infinity();
     for (int k = 0; k < 3; ++k)
       if (box_.walled(k))
-        for (const Vec3& p : x_) wall = std::min({wall, p[k] - box_.lo(k), box_.hi(k) - p[k]});
+        for (std::size_t u = 0; u < n_; ++u)
+          if (id_[u] >= fixed_)
+            wall = std::min({wall, x_[u][k] - box_.lo(k), box_.hi(k) - x_[u][k]});
     return {std::sqrt(pair2), wall};
   }
 
@@ -176,6 +187,7 @@ class Relaxation {
   struct Pair {
     std::uint32_t i, j;  // slots
     Vec3 shift;          // the nearest image's separation less the plain difference
+    int fixed;           // 0: both free; 1: i held; 2: j held
   };
 
   void wrap_and_bin(double width) {
@@ -204,7 +216,10 @@ class Relaxation {
     grid_.for_each_candidate([&](std::size_t u, std::size_t v) {
       const Vec3 s = box_.separation(x_[u], x_[v]);
       if (s[0] * s[0] + s[1] * s[1] + s[2] * s[2] >= reach2) return;
-      Pair q{static_cast<std::uint32_t>(u), static_cast<std::uint32_t>(v), {}};
+      const bool hu = id_[u] < fixed_, hv = id_[v] < fixed_;
+      if (hu && hv) return;
+      Pair q{
+          static_cast<std::uint32_t>(u), static_cast<std::uint32_t>(v), {}, hu ? 1 : (hv ? 2 : 0)};
       for (int k = 0; k < 3; ++k) q.shift[k] = s[k] - (x_[v][k] - x_[u][k]);
       pairs_.push_back(q);
     });
@@ -212,7 +227,7 @@ class Relaxation {
   }
 
   const Box3& box_;
-  std::size_t n_;
+  std::size_t n_, fixed_;
   double diameter_, skin_, max_cells_;
   std::vector<Vec3> x_, built_;
   std::vector<std::uint32_t> id_;
@@ -223,9 +238,10 @@ class Relaxation {
 };
 
 // Random sequential addition of n centres of diameter d (at the box's nearest
-// images) with wall distance w, or an empty result when the draws run out.
+// images) with wall distance w, the first of them the `fixed` ones as they are,
+// or an empty result when the draws run out.
 std::vector<Vec3> sequential_addition(const Box3& box, std::size_t n, double d, double w,
-                                      const random::Key& key) {
+                                      const std::vector<Vec3>& fixed, const random::Key& key) {
   std::array<long, 3> cells{};
   std::array<double, 3> origin{}, extent{};
   for (int k = 0; k < 3; ++k) {
@@ -252,6 +268,11 @@ std::vector<Vec3> sequential_addition(const Box3& box, std::size_t n, double d, 
       static_cast<std::size_t>(cells[0] * cells[1] * cells[2]));
   std::vector<Vec3> kept;
   kept.reserve(n);
+  for (const Vec3& p : fixed) {
+    grid[flat(cell_of(p, 0), cell_of(p, 1), cell_of(p, 2))].push_back(
+        static_cast<std::uint32_t>(kept.size()));
+    kept.push_back(p);
+  }
   const double d2 = d * d;
   std::vector<std::size_t> near;
   for (std::uint64_t draw = 0; kept.size() < n && draw < kRsaDraws * n; ++draw) {
@@ -317,7 +338,8 @@ std::vector<Vec3> sequential_addition(const Box3& box, std::size_t n, double d, 
 }  // namespace
 
 std::vector<std::array<double, 3>> pack_spheres(const Box3& box, std::size_t n, double R,
-                                                double min_gap, std::uint64_t seed) {
+                                                double min_gap, std::uint64_t seed,
+                                                std::vector<std::array<double, 3>> fixed) {
   if (!(R > 0 && std::isfinite(R)))
     throw Error(fmt::format("placing spheres needs a finite radius > 0, not {}", R));
   if (!(min_gap >= 0 && std::isfinite(min_gap)))
@@ -351,29 +373,37 @@ std::vector<std::array<double, 3>> pack_spheres(const Box3& box, std::size_t n, 
       throw Error(fmt::format("placing spheres needs a bounded box: axis {} is open", k));
     }
   }
+  if (fixed.size() > n)
+    throw Error(fmt::format("placing {} spheres: {} of them given beforehand, more than that", n,
+                            fixed.size()));
+  for (Vec3& p : fixed) box.wrap(p);
   std::vector<std::array<double, 3>> out(n);
   if (n == 0) return out;
   const double nn = static_cast<double>(n);
   const double phi = nn * 4.0 / 3.0 * kPi * R * R * R / volume;
   const double phi_eff = nn * kPi / 6 * d * d * d / free_volume;
+  const std::string given =
+      fixed.empty() ? std::string() : fmt::format(" ({} of them given beforehand)", fixed.size());
   if (phi_eff > kPhiMax)
     throw Error(fmt::format(
-        "placing {} spheres at phi = {:.3g}{}: above phi = {:.2g}, the densest random placement "
+        "placing {} spheres{} at phi = {:.3g}{}: above phi = {:.2g}, the densest random placement "
         "this box takes; lower domain.phi",
-        n, phi,
+        n, given, phi,
         min_gap > 0 ? fmt::format(" ({:.3g} counting min_gap around every sphere)", phi_eff) : "",
         kPhiMax));
 
   const random::Key key{static_cast<std::uint32_t>(seed), static_cast<std::uint32_t>(seed >> 32)};
   if (phi_eff <= kRsaMax) {
     // the exact constraints, with the relaxation's check's margin on the pairs
-    std::vector<Vec3> added = sequential_addition(box, n, d * (1 + 2e-9), w * (1 + 1e-9), key);
+    std::vector<Vec3> added =
+        sequential_addition(box, n, d * (1 + 2e-9), w * (1 + 1e-9), fixed, key);
     if (!added.empty()) return added;
   }
 
-  Relaxation relax(box, n, dt);
+  Relaxation relax(box, n, dt, fixed.size());
   std::vector<Vec3>& x = relax.positions();
-  for (std::size_t i = 0; i < n; ++i) {
+  std::copy(fixed.begin(), fixed.end(), x.begin());
+  for (std::size_t i = fixed.size(); i < n; ++i) {
     const random::Counter c{static_cast<std::uint32_t>(i), static_cast<std::uint32_t>(i >> 32), 0,
                             kPurpose << 8};
     const random::Counter r = random::philox4x32_10(c, key);
@@ -420,10 +450,10 @@ std::vector<std::array<double, 3>> pack_spheres(const Box3& box, std::size_t n, 
     const auto [pair, wall] = relax.closest();
     const double R_ok = std::clamp(std::min((pair - min_gap) / 2, wall - min_gap), 0.0, R);
     throw Error(fmt::format(
-        "placing {} spheres at phi = {:.4g}: {} after {} sweeps, the densest placement reached "
+        "placing {} spheres at phi = {:.4g}{}: {} after {} sweeps, the densest placement reached "
         "being phi = {:.4g} (the spheres shrunk until no two surfaces come closer than min_gap); "
         "lower domain.phi",
-        n, phi, jammed ? "the spheres jammed" : "the relaxation did not converge", sweeps,
+        n, phi, given, jammed ? "the spheres jammed" : "the relaxation did not converge", sweeps,
         phi * std::pow(R_ok / R, 3)));
   }
   // closest() has wrapped the centres into the box.

@@ -33,10 +33,34 @@ SphereCell::SphereCell(const Params& p, const Medium& m, double y0)
 }
 
 void SphereCell::initialize(State& s, std::uint64_t seed) const {
-  const auto p = pack_spheres(box3(), n_, m_.R_p, min_gap_, seed);
+  s.resize(0, 3);
+  initialize_around(s, 0, seed);
+}
+
+void SphereCell::initialize_around(State& s, std::size_t fixed, std::uint64_t seed) const {
+  if (fixed > n_)
+    throw Error(
+        fmt::format("{} particles given beforehand, more than the {} of the domain", fixed, n_));
+  if (fixed > 0 && !s.three_d())
+    throw Error("the particles given beforehand to a 3D domain have no z coordinates");
+  std::vector<std::array<double, 3>> given(fixed);
+  for (std::size_t k = 0; k < fixed; ++k) given[k] = {s.x[k], s.y[k], s.z[k]};
+  const auto p = pack_spheres(box3(), n_, m_.R_p, min_gap_, seed, given);
+  const State before = s;
   s.resize(n_, 3);
   s.t = 0;
-  for (std::size_t k = 0; k < n_; ++k) {
+  for (std::size_t k = 0; k < fixed; ++k) {
+    s.x[k] = p[k][0];
+    s.y[k] = p[k][1];
+    s.z[k] = p[k][2];
+    s.vx[k] = before.vx[k];
+    s.vy[k] = before.vy[k];
+    s.vz[k] = before.vz[k];
+    s.omega[k] = before.omega[k];
+    s.omega_x[k] = before.omega_x[k];
+    s.omega_y[k] = before.omega_y[k];
+  }
+  for (std::size_t k = fixed; k < n_; ++k) {
     s.x[k] = p[k][0];
     s.y[k] = p[k][1];
     s.z[k] = p[k][2];

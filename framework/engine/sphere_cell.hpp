@@ -16,6 +16,9 @@ class SphereCell : public Domain {
  public:
   int dimension() const override { return 3; }
   void initialize(State& s, std::uint64_t seed) const override;
+  // The same around the first `fixed` spheres of s (seed aggregates), which
+  // keep their positions, velocities and spins.
+  void initialize_around(State& s, std::size_t fixed, std::uint64_t seed) const override;
   std::size_t particle_count() const override { return n_; }
   double min_gap() const override { return min_gap_; }
   void fluid_velocity(double, double y, double& ux, double& uy) const override {
