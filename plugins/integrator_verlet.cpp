@@ -420,31 +420,26 @@ class Verlet final : public Integrator {
     const double a0 = h_open / m_, b0 = h_open / I_;
     const bool three = s.three_d();
     // One component per loop over distinct arrays, which the compiler
-    // vectorises.
-    auto one = [&](double* v, const double* F, double* q, double c0, double c, std::size_t lo,
-                   std::size_t hi) {
-      if (h_open != 0)
-        kick_component<true, Drift>(v, F, q, c0, c, dt, lo, hi);
-      else
-        kick_component<false, Drift>(v, F, q, c0, c, dt, lo, hi);
-    };
+    // vectorises; the spins drift nothing.
+    const bool open = h_open != 0;
     scene.for_blocks(n, [&](std::size_t lo, std::size_t hi, int) {
-      one(s.vx.data(), f_.fx.data(), s.x.data(), a0, a, lo, hi);
-      one(s.vy.data(), f_.fy.data(), s.y.data(), a0, a, lo, hi);
-      if (three) one(s.vz.data(), f_.fz.data(), s.z.data(), a0, a, lo, hi);
-      // The spins drift nothing.
-      auto spin = [&](double* w, const double* M) {
-        if (h_open != 0)
-          kick_component<true, false>(w, M, nullptr, b0, b, 0, lo, hi);
-        else
-          kick_component<false, false>(w, M, nullptr, b0, b, 0, lo, hi);
-      };
-      spin(s.omega.data(), f_.torque.data());
+      kick_array<Drift>(open, s.vx.data(), f_.fx.data(), s.x.data(), a0, a, dt, lo, hi);
+      kick_array<Drift>(open, s.vy.data(), f_.fy.data(), s.y.data(), a0, a, dt, lo, hi);
+      if (three) kick_array<Drift>(open, s.vz.data(), f_.fz.data(), s.z.data(), a0, a, dt, lo, hi);
+      kick_array<false>(open, s.omega.data(), f_.torque.data(), nullptr, b0, b, 0, lo, hi);
       if (three) {
-        spin(s.omega_x.data(), f_.torque_x.data());
-        spin(s.omega_y.data(), f_.torque_y.data());
+        kick_array<false>(open, s.omega_x.data(), f_.torque_x.data(), nullptr, b0, b, 0, lo, hi);
+        kick_array<false>(open, s.omega_y.data(), f_.torque_y.data(), nullptr, b0, b, 0, lo, hi);
       }
     });
+  }
+  template <bool Drift>
+  static void kick_array(bool open, double* v, const double* F, double* q, double c0, double c,
+                         double dt, std::size_t lo, std::size_t hi) {
+    if (open)
+      kick_component<true, Drift>(v, F, q, c0, c, dt, lo, hi);
+    else
+      kick_component<false, Drift>(v, F, q, c0, c, dt, lo, hi);
   }
   // v += c0 F (Open), v += c F, then q += dt v (Drift), over [lo, hi).
   template <bool Open, bool Drift>

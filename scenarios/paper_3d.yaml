@@ -1,9 +1,11 @@
 # The paper's parameters in a 3D cell: 10013 spheres at phi = 0.40 in a
 # 3.2 um x 1.6 um x 2.56 um shear cell (periodic in x and z, walls at y = 0
 # and y = 1.6 um) at G = 6.4e4 s^-1, all the paper's force plug-ins plus
-# twisting, at the parameters of MODEL.md §1. A millisecond is 1e7 steps of
-# 1e4 particles: a long run (docs/results.md gives the measured cost); run it
-# with checkpoints and --resume, or shorten run.t_end.
+# twisting, at the parameters of MODEL.md §1. It steps as scenarios/paper_fig3.yaml
+# does: drag: gjf at 1e-9 s, refined to as little as 1.25e-10 s where the state
+# needs it (docs/accuracy.md). A millisecond is at least 1e6 steps of 1e4
+# particles: a long run (docs/results.md gives the measured cost); run it with
+# checkpoints and --resume, or shorten run.t_end.
 scenario: paper_3d
 seed: 1
 material: { R_p: 50e-9, rho_p: 1050, E: 40e6, nu: 0.2, gamma: 3e-3 }
@@ -20,5 +22,5 @@ interactions:
   hydration_wall:     { F0: 2e8, delta0: 3e-10 }
   stokes_drag:        {}
   fluid_torque:       {}
-integrator: { kind: verlet, dt: 1e-10 }
+integrator: { kind: verlet, dt: 1e-9, drag: gjf, refine: 3 }
 run:        { t_end: 1e-3, sample_dt: 4e-8 }
