@@ -8,9 +8,10 @@
 // reader getting the same positions (as float32).
 //
 // --wrap: copies of the trajectories with positions moved by whole periods
-// (x by n L, z by p W; in a Lees-Edwards run y by m H with x by m Delta) come
-// back into the cell, equal to the stored positions to within 1e-12 of the
-// cell edge; the Lees-Edwards offset Delta is computed from the scenario when
+// (x by n L, z by p W; in a Lees-Edwards run y by m H with x by m Delta and
+// v_x by m G H, the image's velocity) come back into the cell, equal to the
+// stored positions to within 1e-12 of the cell edge (and to the stored
+// velocities within 1e-12 G H); the Lees-Edwards offset Delta is computed from the scenario when
 // the file has none (which the exporter says), and read from
 // /observables/lees_edwards_offset when it has one (a copy whose offsets are
 // not the scenario's: computing them would fail the check).

@@ -151,6 +151,8 @@ class Reference:
             raise Bad(f"{path}: {self.T} frames but {committed[1]} committed")
         self.kind = self.scenario["domain"]["kind"]
         self.R_p = float(self.scenario["material"]["R_p"])
+        domain = self.scenario["domain"]
+        self.G, self.H = float(domain.get("G", 0)), float(domain.get("H", 0))
 
     def cell(self, k):
         c = np.array(self.edges[k], dtype=float)
@@ -200,7 +202,14 @@ def check(a):
                f"{(cell * s).tolist()}")
         expect((cols["species"] == "P").all(), f"{tag}: species other than P")
         expect((cols["radius"] == ref.R_p * s).all(), f"{tag}: radius")
-        expect((cols["velo"] == ref.vel[k] * s).all(), f"{tag}: velocities differ")
+        if a.wrap and ref.kind == "lees_edwards_3d":
+            # Folded particles carry the image's v_x - m G H, which the
+            # displaced copy's v_x + m G H gives back to rounding.
+            scale = abs(ref.G * ref.H) * s
+            dv = np.abs(cols["velo"] - ref.vel[k] * s).max()
+            expect(dv <= 1e-12 * scale, f"{tag}: velocities differ by {dv!r}")
+        else:
+            expect((cols["velo"] == ref.vel[k] * s).all(), f"{tag}: velocities differ")
         if ref.agg is not None:
             expect((cols["aggregate"] == ref.agg[k]).all(), f"{tag}: aggregates differ")
         if ref.spin is not None:
@@ -266,6 +275,7 @@ def displace(a):
         three = int(f["parameters"].attrs["model_dimension"]) == 3
         L = float(d["L"])
         pos = f["particles/all/position/value"]
+        vel = f["particles/all/velocity/value"]
         t = f["particles/all/position/time"][()]
         steps = f["particles/all/position/step"][()]
         offsets = np.zeros(len(t))
@@ -291,6 +301,9 @@ def displace(a):
                 m = rng.integers(-2, 3, n)
                 p[:, 1] += m * H
                 p[:, 0] += m * offsets[k]
+                v = vel[k]
+                v[:, 0] += m * G * H  # the extended flow of the image m periods up
+                vel[k] = v
             pos[k] = p
     print(f"{a.out}: {a.traj} displaced by whole periods")
 
