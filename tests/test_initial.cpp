@@ -253,7 +253,7 @@ run: {{ t_end: 2e-9, sample_dt: 1e-9 }}
       initial);
 }
 
-TEST_CASE("initial: seeded 3D starts - the aggregates asked for, walls or Lees-Edwards images") {
+TEST_CASE("initial: seeded 3D starts - the aggregates asked for - walls or Lees-Edwards images") {
   constexpr double L = 0.8e-6, H = 0.6e-6, W = 0.6e-6;
   struct Case {
     const char* kind;
