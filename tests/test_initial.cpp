@@ -93,6 +93,14 @@ void write_csv(const std::string& path, const State& s, bool velocities) {
   }
 }
 
+// How many aggregates of each size the labels of find_aggregates make.
+std::map<int, int> aggregates_by_size(const std::vector<int>& labels) {
+  std::map<int, int> size_of, by_size;
+  for (int l : labels) ++size_of[l];
+  for (const auto& [l, n] : size_of) ++by_size[n];
+  return by_size;
+}
+
 }  // namespace
 
 TEST_CASE("initial: without the section - or with kind random - the placement is the domain's") {
@@ -160,10 +168,7 @@ TEST_CASE("initial: seeded start - the aggregates asked for - bonded at the prim
   g.Lx = kL;
   std::vector<int> labels;
   const ClusterStats st = find_aggregates(s.x, s.y, g, &labels);
-  std::map<int, int> size_of;
-  for (int l : labels) ++size_of[l];
-  std::map<int, int> by_size;
-  for (const auto& [l, n] : size_of) ++by_size[n];
+  std::map<int, int> by_size = aggregates_by_size(labels);
   CHECK(by_size[2] == 6);
   CHECK(by_size[3] == 4);
   CHECK(by_size[5] == 2);
@@ -307,10 +312,7 @@ TEST_CASE("initial: seeded 3D starts - the aggregates asked for - walls or Lees-
     g.box3 = scene->domain().box3();
     std::vector<int> labels;
     const ClusterStats st = find_aggregates(s.x, s.y, s.z, g, &labels);
-    std::map<int, int> size_of;
-    for (int l : labels) ++size_of[l];
-    std::map<int, int> by_size;
-    for (const auto& [l, m] : size_of) ++by_size[m];
+    std::map<int, int> by_size = aggregates_by_size(labels);
     CHECK(by_size[2] == 3);
     CHECK(by_size[3] == 2);
     CHECK(by_size[4] == 1);
