@@ -43,7 +43,8 @@ class NormalProfile {
     std::size_t segments = 0, per_block = 0;
     const double* FD = nullptr;  // F and D of each node, interleaved
     double R2 = 0;
-    double analytic(double r2) const {
+    // Out of line: the pair loop's rare way, kept off its registers.
+    [[gnu::noinline]] double analytic(double r2) const {
       const double r = std::sqrt(r2);
       return profile->noncontact_force(r - R2) / r;
     }

@@ -463,15 +463,94 @@ Approach Scene::pair_rows(const State& s, std::size_t begin, std::size_t end, co
   const std::size_t j_from =
       spill ? chunk_cut_[spill->chunk + 1] : std::numeric_limits<std::size_t>::max();
   auto spill_to = [&](std::size_t j, double a0, double a1, double a2, double a3, double a4,
-                      double a5) {
+                      double a5) __attribute__((noinline)) {
     const auto u = static_cast<std::size_t>(
         std::upper_bound(chunk_cut_.begin() + static_cast<std::ptrdiff_t>(spill->chunk) + 1,
                          chunk_cut_.end(), j) -
         chunk_cut_.begin() - 1);
     spill->to[u].push_back({static_cast<std::uint32_t>(j), {a0, a1, a2, a3, a4, a5}});
   };
-  // The closest approaches met (Approach), in locals for the same reason.
-  Approach near;
+  // The closest approaches met (Approach), in locals for the same reason:
+  // those of the pairs not in contact, and those of the contacts.
+  Approach near, touching;
+  // A pair in contact (r2 < r2_hx): the contact model's geometry and every
+  // contact term. Out of line, so that the loop over the many pairs that are
+  // not in contact keeps its values in registers.
+  auto contact_pair = [&](std::size_t i, std::size_t j, const std::uint32_t* p, double dx,
+                          double dy, double dz, double r2) __attribute__((noinline)) {
+    touching.r2_contact_min = std::min(touching.r2_contact_min, r2);
+    touching.r2_contact_max = std::max(touching.r2_contact_max, r2);
+    const double r = std::sqrt(r2);
+    const double h = r - R2_;
+    const double inv_r = 1.0 / r;
+    const double nx = dx * inv_r, ny = dy * inv_r;
+    // The geometry end_step computed for this pair at this very state, or anew.
+    const std::int32_t slot = pair_slot_[static_cast<std::size_t>(p - base)];
+    const bool cached = slot >= 0 && static_cast<std::size_t>(slot) < geom_cache_.size() &&
+                        geom_cache_[static_cast<std::size_t>(slot)].h == h;
+    const ContactGeom g = cached ? geom_cache_[static_cast<std::size_t>(slot)] : cm_->geometry(h);
+    const double lever = 0.5 * r;
+    Kinematics<D> k;
+    if constexpr (D == 2)
+      k = kinematics(s, i, j, nx, ny, lever, cc->R_star);
+    else
+      k = kinematics3(s, i, j, {nx, ny, dz * inv_r}, lever, cc->R_star, image_dv(box3, y[i], y[j]));
+    const double* hp = zeros;
+    double* rp = nullptr;
+    if (history_size_ > 0) {
+      if (slot >= 0) {
+        const std::size_t off = static_cast<std::size_t>(slot) * history_size_;
+        hp = hist + off;
+        if (hist_rate) rp = hist_rate + off;
+      }
+    }
+    ContactForce<D> pf;
+    for (std::size_t t = 0; t < contact_terms_.size(); ++t) {
+      const int off = history_offsets_[t];
+      contact_terms_[t]->add(g, *cc, k, hp + off, pf);
+      if (rp) contact_terms_[t]->history_rate(g, *cc, k, hp + off, rp + off);
+    }
+    const double Fn = g.F_ne + pf.Fn;
+    if constexpr (D == 2) {
+      const double Ft = pf.Ft;
+      const double Mi = lever * Ft + pf.M_i;
+      const double Mj = lever * Ft + pf.M_j;
+      const double tx = -ny, ty = nx;
+      const double ex = -Fn * nx + Ft * tx, ey = -Fn * ny + Ft * ty;  // on i
+      fx[i] += ex;
+      fy[i] += ey;
+      tq[i] += Mi;
+      if (j < j_from) [[likely]] {
+        fx[j] -= ex;
+        fy[j] -= ey;
+        tq[j] += Mj;
+      } else {
+        spill_to(j, -ex, -ey, Mj, 0, 0, 0);
+      }
+    } else {
+      // The tangential force acts at the contact point, l n from i and
+      // -l n from j: the same couple l n x Ft on both.
+      const Vec3 e = -Fn * k.n + pf.Ft;  // on i
+      const Vec3 arm = lever * cross(k.n, pf.Ft);
+      const Vec3 Mi = arm + pf.M_i, Mj = arm + pf.M_j;
+      fx[i] += e.x;
+      fy[i] += e.y;
+      fz[i] += e.z;
+      f.torque_x[i] += Mi.x;
+      f.torque_y[i] += Mi.y;
+      tq[i] += Mi.z;
+      if (j < j_from) [[likely]] {
+        fx[j] -= e.x;
+        fy[j] -= e.y;
+        fz[j] -= e.z;
+        f.torque_x[j] += Mj.x;
+        f.torque_y[j] += Mj.y;
+        tq[j] += Mj.z;
+      } else {
+        spill_to(j, -e.x, -e.y, Mj.z, -e.z, Mj.x, Mj.y);
+      }
+    }
+  };
   for (std::size_t i = begin; i < end; ++i) {
     const std::uint32_t* row_end = nl.end(i);
     for (const std::uint32_t* p = nl.begin(i); p != row_end; ++p) {
@@ -505,81 +584,11 @@ Approach Scene::pair_rows(const State& s, std::size_t begin, std::size_t end, co
         }
         continue;
       }
-      near.r2_contact_min = std::min(near.r2_contact_min, r2);
-      near.r2_contact_max = std::max(near.r2_contact_max, r2);
-      const double r = std::sqrt(r2);
-      const double h = r - R2_;
-      const double inv_r = 1.0 / r;
-      const double nx = dx * inv_r, ny = dy * inv_r;
-      // The geometry end_step computed for this pair at this very state, or anew.
-      const std::int32_t slot = pair_slot_[static_cast<std::size_t>(p - base)];
-      const bool cached = slot >= 0 && static_cast<std::size_t>(slot) < geom_cache_.size() &&
-                          geom_cache_[static_cast<std::size_t>(slot)].h == h;
-      const ContactGeom g = cached ? geom_cache_[static_cast<std::size_t>(slot)] : cm_->geometry(h);
-      const double lever = 0.5 * r;
-      Kinematics<D> k;
-      if constexpr (D == 2)
-        k = kinematics(s, i, j, nx, ny, lever, cc->R_star);
-      else
-        k = kinematics3(s, i, j, {nx, ny, dz * inv_r}, lever, cc->R_star,
-                        image_dv(box3, y[i], y[j]));
-      const double* hp = zeros;
-      double* rp = nullptr;
-      if (history_size_ > 0) {
-        if (slot >= 0) {
-          const std::size_t off = static_cast<std::size_t>(slot) * history_size_;
-          hp = hist + off;
-          if (hist_rate) rp = hist_rate + off;
-        }
-      }
-      ContactForce<D> pf;
-      for (std::size_t t = 0; t < contact_terms_.size(); ++t) {
-        const int off = history_offsets_[t];
-        contact_terms_[t]->add(g, *cc, k, hp + off, pf);
-        if (rp) contact_terms_[t]->history_rate(g, *cc, k, hp + off, rp + off);
-      }
-      const double Fn = g.F_ne + pf.Fn;
-      if constexpr (D == 2) {
-        const double Ft = pf.Ft;
-        const double Mi = lever * Ft + pf.M_i;
-        const double Mj = lever * Ft + pf.M_j;
-        const double tx = -ny, ty = nx;
-        const double ex = -Fn * nx + Ft * tx, ey = -Fn * ny + Ft * ty;  // on i
-        fx[i] += ex;
-        fy[i] += ey;
-        tq[i] += Mi;
-        if (j < j_from) [[likely]] {
-          fx[j] -= ex;
-          fy[j] -= ey;
-          tq[j] += Mj;
-        } else {
-          spill_to(j, -ex, -ey, Mj, 0, 0, 0);
-        }
-      } else {
-        // The tangential force acts at the contact point, l n from i and
-        // -l n from j: the same couple l n x Ft on both.
-        const Vec3 e = -Fn * k.n + pf.Ft;  // on i
-        const Vec3 arm = lever * cross(k.n, pf.Ft);
-        const Vec3 Mi = arm + pf.M_i, Mj = arm + pf.M_j;
-        fx[i] += e.x;
-        fy[i] += e.y;
-        fz[i] += e.z;
-        f.torque_x[i] += Mi.x;
-        f.torque_y[i] += Mi.y;
-        tq[i] += Mi.z;
-        if (j < j_from) [[likely]] {
-          fx[j] -= e.x;
-          fy[j] -= e.y;
-          fz[j] -= e.z;
-          f.torque_x[j] += Mj.x;
-          f.torque_y[j] += Mj.y;
-          tq[j] += Mj.z;
-        } else {
-          spill_to(j, -e.x, -e.y, Mj.z, -e.z, Mj.x, Mj.y);
-        }
-      }
+      contact_pair(i, j, p, dx, dy, dz, r2);
     }
   }
+  near.r2_contact_min = touching.r2_contact_min;
+  near.r2_contact_max = touching.r2_contact_max;
   return near;
 }
 
