@@ -1,0 +1,23 @@
+status: ok
+error: ""
+stop: "plateau"
+wall_time: 612.435450215
+results:
+  N: 3979
+  t_reached: 0.00018964
+  k11: 4.411170497852708e-19
+  k11_smoluchowski: 2.666666666666666e-16
+  beta: 6.616755746779064e-12
+  t_c: 5.559365257916616e-05
+  t_c11: 0.0029673651235025207
+  Pe: 57.239132056075334
+sets:
+  - "integrator.dt=1e-9"
+  - "integrator.drag=gjf"
+  - "integrator.refine=3"
+  - "integrator.max_dt_omega=1.5"
+  - "run.trajectory_every=2500"
+  - "run.stop={plateau_strain: 10}"
+  - "interactions.edl.psi0=-0.035"
+  - "domain.G=2.0e5"
+  - "seed=2"

@@ -1,0 +1,23 @@
+status: t_c_not_reached
+error: "no aggregates formed (n_p = 0 throughout)"
+stop: "t_end"
+wall_time: 233.611671242
+results:
+  N: 3979
+  t_reached: 0.001
+  k11: 0
+  k11_smoluchowski: 2.666666666666666e-16
+  beta: 0
+  t_c: ~
+  t_c11: ~
+  Pe: 57.239132056075334
+sets:
+  - "integrator.dt=1e-9"
+  - "integrator.drag=gjf"
+  - "integrator.refine=3"
+  - "integrator.max_dt_omega=1.5"
+  - "run.trajectory_every=2500"
+  - "run.stop={plateau_strain: 10}"
+  - "interactions.edl.psi0=-0.050"
+  - "domain.G=2.0e5"
+  - "seed=2"

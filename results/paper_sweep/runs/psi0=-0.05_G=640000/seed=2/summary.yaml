@@ -1,0 +1,38 @@
+# coagulum 0.1.0: results of a run
+scenario: {value: paper_fig3, unit: "-"}
+complete: {value: true, unit: "-"}
+stop_reason: {value: plateau, unit: "-", note: "run.stop: n_p stayed within 3895..3974 over the last 1.563e-05 s (tolerance 0.02 of max n_p), after rising by 3974 of N = 3979 (at least 0.5 N needed)"}
+N: {value: 3979, unit: "-", note: particles}
+t_end: {value: 0.001, unit: s}
+t_reached: {value: 8.9560000000000003e-05, unit: s, note: simulated time reached}
+strain_reached: {value: 57.318400000000004, unit: "-", note: G t_reached}
+samples: {value: 2240, unit: "-"}
+steps: {value: 299832, unit: "-", note: accepted integrator steps}
+rhs_evaluations: {value: 299833, unit: "-"}
+wall_time: {value: 249.12623588100001, unit: s}
+output_time: {value: 3.7107881460000063, unit: s, note: "of it, in the per-sample analysis, trajectory and checkpoints (this session)"}
+sim_rate: {value: 3.5949646043213242e-07, unit: s s^-1, note: simulated per wall second}
+steps_per_s: {value: 1203.5344207714058, unit: s^-1}
+threads: {value: 1, unit: "-"}
+contacts: {value: 6758, unit: "-", note: final}
+h_bond: {value: 2.3796388925377119e-10, unit: m, note: bond threshold on the surface gap}
+n_p: {value: 3974, unit: "-", note: "final: particles in aggregates of two or more"}
+n_p2: {value: 0, unit: "-", note: "final: particles in doublets"}
+n_aggregates: {value: 29, unit: "-", note: final}
+largest_aggregate: {value: 1088, unit: "-", note: final}
+kinetics_applicable: {value: true, unit: "-"}
+r11_max: {value: 1123778.5407890433, unit: s^-1, note: half the largest smoothed d n_p2/dt}
+t_r11_max: {value: 2.2560000000000001e-05, unit: s}
+smooth_window: {value: 2.2390000000000001e-05, unit: s, note: width of the d n_p2/dt smoother used}
+k11: {value: 7.3936965667849517e-19, unit: m^3 s^-1, note: eq 21-22}
+beta: {value: 1.1090544850177432e-11, unit: m^2 s^-1, note: 2 A_T r11_max / N^2}
+t_c_reached: {value: true, unit: "-"}
+t_c: {value: 3.7115639355212442e-05, unit: s, note: two-line construction}
+t_c11: {value: 0.0017703666049745926, unit: s, note: eq 25}
+Pe: {value: 183.16522257944106, unit: "-", note: 3 pi R_p^3 eta_F G / k_B T}
+k11_smoluchowski: {value: 8.5333333333333313e-16, unit: m^3 s^-1, note: eq 24}
+beta_2d: {value: 6.4000000000000002e-09, unit: m^2 s^-1, note: 4 G R_p^2}
+lag_a: {value: -5.7112291530654637, unit: "-", note: lag line n_p = a + b t}
+lag_b: {value: 8605281.5360577051, unit: s^-1}
+growth_a: {value: -4441.7269321657432, unit: "-", note: growth line n_p = a + b t}
+growth_b: {value: 128124055.29496086, unit: s^-1}
