@@ -49,21 +49,15 @@ void SphereCell::initialize_around(State& s, std::size_t fixed, std::uint64_t se
   const State before = s;
   s.resize(n_, 3);
   s.t = 0;
-  for (std::size_t k = 0; k < fixed; ++k) {
+  const auto kept = static_cast<Eigen::Index>(fixed);
+  for (Eigen::ArrayXd State::*a :
+       {&State::vx, &State::vy, &State::vz, &State::omega, &State::omega_x, &State::omega_y})
+    (s.*a).head(kept) = (before.*a).head(kept);
+  for (std::size_t k = 0; k < n_; ++k) {
     s.x[k] = p[k][0];
     s.y[k] = p[k][1];
     s.z[k] = p[k][2];
-    s.vx[k] = before.vx[k];
-    s.vy[k] = before.vy[k];
-    s.vz[k] = before.vz[k];
-    s.omega[k] = before.omega[k];
-    s.omega_x[k] = before.omega_x[k];
-    s.omega_y[k] = before.omega_y[k];
-  }
-  for (std::size_t k = fixed; k < n_; ++k) {
-    s.x[k] = p[k][0];
-    s.y[k] = p[k][1];
-    s.z[k] = p[k][2];
+    if (k < fixed) continue;
     double uy = 0;
     fluid_velocity(p[k][0], p[k][1], s.vx[k], uy);
     s.omega[k] = fluid_rotation();
