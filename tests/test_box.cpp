@@ -194,20 +194,37 @@ TEST_CASE("box: the nearest image is the brute-force minimum over images") {
   }
 }
 
-TEST_CASE("box: the arithmetic of the nearest image is the truncation of d / L +- 0.5") {
-  // The pair loop and every earlier result rest on this exact sequence of
-  // operations: q = d inv_L, k = (int64)(q +- 0.5), d - L k.
+TEST_CASE("box: the nearest image is d - L m with m = d / L rounded by adding 1.5 * 2^52") {
+  // The pair loop rests on this exact sequence of operations: q = d inv_L,
+  // m = (q + 1.5 * 2^52) - 1.5 * 2^52, d - L m. Away from a half period it
+  // takes the same m as the truncation of q +- 0.5 that image_count (and the
+  // pair loop of earlier versions) uses, so that every result stays the same.
   std::mt19937_64 rng(3);
   const double L = 12.5e-6, inv = 1.0 / L;
   std::uniform_real_distribution<double> u(-3 * L, 3 * L);
+  int compared = 0;
   for (int t = 0; t < 10000; ++t) {
     const double d = u(rng);
     const double q = d * inv;
-    const double want =
-        d - L * static_cast<double>(static_cast<std::int64_t>(q + (q >= 0 ? 0.5 : -0.5)));
-    CHECK(Box2::nearest_image(d, L, inv) == want);
-    CHECK(Scene::nearest_image(d, L, inv) == want);
+    volatile double big = 6755399441055744.0;  // kept from folding
+    const double m = (q + big) - big;
+    CHECK(Box2::nearest_image(d, L, inv) == d - L * m);
+    CHECK(Scene::nearest_image(d, L, inv) == d - L * m);
+    const double frac = std::fabs(q - std::floor(q) - 0.5);
+    if (frac > 1e-9) {
+      ++compared;
+      const auto k = static_cast<std::int64_t>(q + (q >= 0 ? 0.5 : -0.5));
+      CHECK(m == static_cast<double>(k));
+      CHECK(static_cast<double>(Box2::image_count(d, inv)) == m);
+    }
   }
+  CHECK(compared > 9990);
+  // At a half exactly (a period of 4, so that every quotient is exact) the
+  // halves go to the even integer: 2 stays, 6 becomes -2, -2 stays; either
+  // is an image of magnitude L / 2.
+  CHECK(Box2::nearest_image(2.0, 4.0, 0.25) == 2.0);
+  CHECK(Box2::nearest_image(6.0, 4.0, 0.25) == -2.0);
+  CHECK(Box2::nearest_image(-2.0, 4.0, 0.25) == -2.0);
 }
 
 TEST_CASE("box: separation images the periodic axes only") {

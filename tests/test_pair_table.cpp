@@ -4,7 +4,9 @@
 #include <doctest/doctest.h>
 #include <fmt/format.h>
 
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <random>
 #include <string>
 
@@ -87,4 +89,32 @@ TEST_CASE("pair table: the scene's pair force is the table's") {
   s->compute(s->state, s->history.data(), f, nullptr);
   CHECK(f.fx[0] == doctest::Approx(-s->profile().pair_force(0.9e-9)).epsilon(1e-12));
   CHECK(f.fx[1] == -f.fx[0]);
+}
+
+TEST_CASE("pair table: a power of two per octave reads its interval off the bits - the same numbers") {
+  // With 2^k intervals per octave the lookup takes the interval and the
+  // fraction in it from the mantissa of q directly; the general way
+  // multiplies by the count and converts. Both must give the same value,
+  // bit for bit.
+  auto s = scene_with(256);
+  const NormalProfile& p = s->profile();
+  const NormalProfile::PairTable fast = p.pair_table();
+  REQUIRE(fast.shift == 8);
+  NormalProfile::PairTable general = fast;
+  general.shift = -1;
+  const double R2 = fast.R2;
+  std::mt19937_64 rng(9);
+  std::uniform_real_distribution<double> u(std::log(1e-14), std::log(p.range() - p.h_x()));
+  int nonzero = 0;
+  for (int k = 0; k < 100000; ++k) {
+    const double r = R2 + p.h_x() + std::exp(u(rng));
+    const double a = fast(r * r), b = general(r * r);
+    CHECK(std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b));
+    nonzero += a != 0;
+  }
+  CHECK(nonzero > 99000);
+  // A count that is not a power of two takes the general way, as accurate.
+  auto t = scene_with(300);
+  CHECK(t->profile().pair_table().shift == -1);
+  CHECK(t->profile().table_error().max_abs < 1e-11 * t->profile().contact()->constants().F_C);
 }

@@ -123,9 +123,18 @@ class Box {
     const double q = d * inv_L;
     return static_cast<std::int64_t>(q + (q >= 0 ? 0.5 : -0.5));
   }
-  // d reduced to its nearest image along a periodic axis of period L.
+  // d reduced to its nearest image along a periodic axis of period L:
+  // d - L m, m = d * inv_L rounded to the nearest integer (halves to even) by
+  // adding and taking away 1.5 * 2^52, which leaves no fraction to a sum of
+  // that size. Two additions instead of a conversion to an integer and back
+  // (whose latency was a fifth of the 3D pair loop); the same m as
+  // image_count except for a quotient within one rounding of a half, that
+  // is a pair half a period apart, which interacts with neither image.
+  // |d| must stay below 2^51 periods.
   static double nearest_image(double d, double L, double inv_L) {
-    return d - L * static_cast<double>(image_count(d, inv_L));
+    constexpr double kRound = 6755399441055744.0;  // 1.5 * 2^52
+    const double q = d * inv_L;
+    return d - L * ((q + kRound) - kRound);
   }
 
   // The separation vector from a to b, b - a at its nearest image. With

@@ -43,6 +43,7 @@ class NormalProfile {
     std::size_t segments = 0, per_block = 0;
     const double* FD = nullptr;  // F and D of each node, interleaved
     double R2 = 0;
+    int shift = -1;  // log2(per_block) for a power of two, else -1
     // Out of line: the pair loop's rare way, kept off its registers.
     [[gnu::noinline]] double analytic(double r2) const {
       const double r = std::sqrt(r2);
@@ -61,12 +62,23 @@ class NormalProfile {
       const auto bits = std::bit_cast<std::uint64_t>(q);
       const auto b = static_cast<std::size_t>((bits >> 52) - 1023);
       if (b >= g->blocks) return 0.0;  // beyond the range
-      const double frac =
-          std::bit_cast<double>((bits & 0x000FFFFFFFFFFFFFull) | 0x3FF0000000000000ull) - 1.0;
-      const double u = frac * static_cast<double>(per_block);
-      auto k = static_cast<std::size_t>(u);
-      if (k >= per_block) k = per_block - 1;
-      const double t = u - static_cast<double>(k);
+      constexpr std::uint64_t kMantissa = 0x000FFFFFFFFFFFFFull, kOne = 0x3FF0000000000000ull;
+      const std::uint64_t mantissa = bits & kMantissa;
+      std::size_t k;
+      double t;
+      if (shift >= 0) {
+        // per_block = 2^shift: the interval is the mantissa's first `shift`
+        // bits, t the rest; the same numbers as below, without converting
+        // a double to an integer and back.
+        k = static_cast<std::size_t>(mantissa >> (52 - shift));
+        t = std::bit_cast<double>(((mantissa << shift) & kMantissa) | kOne) - 1.0;
+      } else {
+        const double frac = std::bit_cast<double>(mantissa | kOne) - 1.0;
+        const double u = frac * static_cast<double>(per_block);
+        k = static_cast<std::size_t>(u);
+        if (k >= per_block) k = per_block - 1;
+        t = u - static_cast<double>(k);
+      }
       const std::size_t n = g->offset + b * (per_block + 1) + k;
       const double* c = FD + 2 * n;  // F_n, D_n, F_n+1, D_n+1: one cache line or two
       const double t2 = t * t, t3 = t2 * t;
@@ -75,9 +87,14 @@ class NormalProfile {
     }
   };
   PairTable pair_table() const {
-    return {
-        this, table_segments_.data(), table_segments_.size(), table_per_block_, table_FD_.data(),
-        R2_};
+    const bool pow2 = table_per_block_ > 0 && (table_per_block_ & (table_per_block_ - 1)) == 0;
+    return {this,
+            table_segments_.data(),
+            table_segments_.size(),
+            table_per_block_,
+            table_FD_.data(),
+            R2_,
+            pow2 ? std::countr_zero(table_per_block_) : -1};
   }
   // The same as a force at separation h: pair_force_over_r((R2 + h)^2) (R2 + h).
   double pair_force(double h) const { return pair_force_over_r((R2_ + h) * (R2_ + h)) * (R2_ + h); }

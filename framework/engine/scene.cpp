@@ -659,6 +659,9 @@ bool Scene::end_step_d() {
   counts.assign(static_cast<std::size_t>(threads) + 1, 0);
   std::vector<Contact>& now = next_contacts_;
   std::vector<double>& hist = next_history_;
+  // What fill() met, as bits: kJump, a discontinuity of the integrated state
+  // (a new contact, a spring carried onto its limit); kNew, a new contact.
+  constexpr int kJump = 1, kNew = 2;
   int any_changed = 0;
   // The 3D box at this state's time, taken once (its Lees-Edwards offset).
   [[maybe_unused]] const Box3 b3 = box3_at(state.t);
@@ -681,7 +684,7 @@ bool Scene::end_step_d() {
     return c;
   };
   auto fill = [&](std::size_t lo, std::size_t hi, std::size_t k) {
-    bool changed = false;
+    int changed = 0;
     for (std::size_t e = lo; e < hi; ++e) {
       std::int32_t& slot = pair_slot_[near[e]];
       if (!in_contact_[e]) {
@@ -702,7 +705,7 @@ bool Scene::end_step_d() {
         }
       } else {
         std::fill(hp0, hp0 + H, 0.0);
-        changed = true;
+        changed = kJump | kNew;
       }
       if (H > 0) {
         double r;
@@ -728,7 +731,7 @@ bool Scene::end_step_d() {
           std::copy(hp, hp + m, before.begin());
           contact_terms_[t]->project_history(g, cc, kin, hp);
           if constexpr (D == 2) {
-            if (!std::equal(hp, hp + m, before.begin())) changed = true;
+            if (!std::equal(hp, hp + m, before.begin())) changed |= kJump;
           } else {
             // The carry into the tangent plane corrects the integrated
             // turning by rounding and the integrator's error: a change only
@@ -738,7 +741,7 @@ bool Scene::end_step_d() {
               scale = std::max(scale, std::fabs(before[q]));
               jump = std::max(jump, std::fabs(hp[q] - before[q]));
             }
-            if (jump > 1e-6 * scale) changed = true;
+            if (jump > 1e-6 * scale) changed |= kJump;
           }
         }
       }
@@ -780,13 +783,14 @@ bool Scene::end_step_d() {
       any_changed |= fill(lo, hi, counts[me]);
     }
   }
-  bool changed = any_changed != 0;
-  if (now.size() != contacts_.size()) changed = true;
+  // The same number of contacts and none new: the same pairs in contact.
+  const bool same_pairs = (any_changed & kNew) == 0 && now.size() == contacts_.size();
+  const bool changed = (any_changed & kJump) != 0 || !same_pairs;
   std::swap(contacts_, next_contacts_);
   std::swap(history, next_history_);
   // The row costs depend on which pairs are in contact alone: unchanged
-  // unless a contact came or went (which `changed` then says).
-  if (changed || row_cost_.size() != state.size() + 1) update_row_cost();
+  // unless a contact came or went.
+  if (!same_pairs || row_cost_.size() != state.size() + 1) update_row_cost();
   return changed;
 }
 
