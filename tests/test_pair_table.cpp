@@ -91,7 +91,8 @@ TEST_CASE("pair table: the scene's pair force is the table's") {
   CHECK(f.fx[1] == -f.fx[0]);
 }
 
-TEST_CASE("pair table: a power of two per octave reads its interval off the bits - the same numbers") {
+TEST_CASE(
+    "pair table: a power of two per octave reads its interval off the bits - the same numbers") {
   // With 2^k intervals per octave the lookup takes the interval and the
   // fraction in it from the mantissa of q directly; the general way
   // multiplies by the count and converts. Both must give the same value,
