@@ -197,8 +197,8 @@ TEST_CASE("box: the nearest image is the brute-force minimum over images") {
 TEST_CASE("box: the nearest image is d - L m with m = d / L rounded by adding 1.5 * 2^52") {
   // The pair loop rests on this exact sequence of operations: q = d inv_L,
   // m = (q + 1.5 * 2^52) - 1.5 * 2^52, d - L m. Away from a half period it
-  // takes the same m as the truncation of q +- 0.5 that image_count (and the
-  // pair loop of earlier versions) uses, so that every result stays the same.
+  // takes the same m as the truncation of q +- 0.5 that earlier versions
+  // used, so that every result stays the same.
   std::mt19937_64 rng(3);
   const double L = 12.5e-6, inv = 1.0 / L;
   std::uniform_real_distribution<double> u(-3 * L, 3 * L);
@@ -210,12 +210,12 @@ TEST_CASE("box: the nearest image is d - L m with m = d / L rounded by adding 1.
     const double m = (q + big) - big;
     CHECK(Box2::nearest_image(d, L, inv) == d - L * m);
     CHECK(Scene::nearest_image(d, L, inv) == d - L * m);
+    CHECK(Box2::periods(d, inv) == m);
     const double frac = std::fabs(q - std::floor(q) - 0.5);
     if (frac > 1e-9) {
       ++compared;
       const auto k = static_cast<std::int64_t>(q + (q >= 0 ? 0.5 : -0.5));
       CHECK(m == static_cast<double>(k));
-      CHECK(static_cast<double>(Box2::image_count(d, inv)) == m);
     }
   }
   CHECK(compared > 9990);

@@ -116,25 +116,22 @@ class Box {
   int shear_flow() const { return flow_; }          // -1 unless sheared
   double shear_offset() const { return offset_; }
 
-  // The number of periods in a separation d (d * inv_L rounded to the nearest
-  // integer, halves away from zero, by truncating q +- 0.5: no rounding-mode
-  // instruction). |d| must stay below 2^62 periods.
-  static std::int64_t image_count(double d, double inv_L) {
-    const double q = d * inv_L;
-    return static_cast<std::int64_t>(q + (q >= 0 ? 0.5 : -0.5));
-  }
-  // d reduced to its nearest image along a periodic axis of period L:
-  // d - L m, m = d * inv_L rounded to the nearest integer (halves to even) by
-  // adding and taking away 1.5 * 2^52, which leaves no fraction to a sum of
-  // that size. Two additions instead of a conversion to an integer and back
-  // (whose latency was a fifth of the 3D pair loop); the same m as
-  // image_count except for a quotient within one rounding of a half, that
-  // is a pair half a period apart, which interacts with neither image.
+  // The number of periods in a separation d: d * inv_L rounded to the
+  // nearest integer (halves to even), as a double, by adding and taking away
+  // 1.5 * 2^52, which leaves no fraction to a sum of that size. Two additions
+  // instead of a conversion to an integer and back (whose latency was a
+  // fifth of the 3D pair loop). It takes the same integer as truncating
+  // q +- 0.5, as earlier versions did, except for a quotient within one
+  // rounding of a half: a pair half a period apart, which interacts with
+  // neither image.
   // |d| must stay below 2^51 periods.
-  static double nearest_image(double d, double L, double inv_L) {
+  static double periods(double d, double inv_L) {
     constexpr double kRound = 6755399441055744.0;  // 1.5 * 2^52
-    const double q = d * inv_L;
-    return d - L * ((q + kRound) - kRound);
+    return (d * inv_L + kRound) - kRound;
+  }
+  // d reduced to its nearest image along a periodic axis of period L.
+  static double nearest_image(double d, double L, double inv_L) {
+    return d - L * periods(d, inv_L);
   }
 
   // The separation vector from a to b, b - a at its nearest image. With
@@ -189,7 +186,7 @@ class Box {
   // by the image count times the offset. Out of line and by value, so that
   // the separation of an unsheared box keeps its components in registers.
   [[gnu::noinline]] Vec shear_image(Vec d) const {
-    const auto m = static_cast<double>(image_count(d[gradient_], inv_L_[gradient_]));
+    const double m = periods(d[gradient_], inv_L_[gradient_]);
     d[gradient_] -= L_[gradient_] * m;
     d[flow_] -= offset_ * m;
     return d;

@@ -171,8 +171,7 @@ class Scene {
   // gradient axis (0 unless sheared).
   double image_dv(const Box3& b, double y_i, double y_j) const {
     if (!b.sheared()) return 0.0;
-    return domain_->shear_rate() * b.period(1) *
-           static_cast<double>(Box3::image_count(y_j - y_i, b.inverse_period(1)));
+    return domain_->shear_rate() * b.period(1) * Box3::periods(y_j - y_i, b.inverse_period(1));
   }
   // dx reduced to its nearest periodic image of period L (Box::nearest_image).
   static double nearest_image(double dx, double L, double inv_L) {
