@@ -29,8 +29,9 @@ using KindSlot = std::conditional_t<KindOf<Base>::count == KindCount::one, std::
 struct Composition {
   std::string source;  // the scenario's file, for messages
   Medium medium;
-  std::uint64_t seed = 0;  // for the domain's initial state
-  int pair_table = 0;      // numerics.pair_table (0: the pair force is evaluated analytically)
+  std::uint64_t seed = 0;    // for the domain's initial state
+  int pair_table = 0;        // numerics.pair_table (0: the pair force is evaluated analytically)
+  double neighbor_skin = 0;  // numerics.neighbor_skin in R_p (0: adaptive)
 
   // One member per row of the kind table (framework/api/kinds.hpp):
   // normal_terms, contact_model, contact_terms, wall_terms, particle_terms, thermal_noise,

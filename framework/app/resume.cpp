@@ -62,7 +62,7 @@ std::string first_difference(const YAML::Node& a, const YAML::Node& b, const std
       // Keys added to a schema after a checkpoint was written: absent there,
       // they held the default, and a run that keeps the default continues.
       static const std::vector<std::pair<std::string, double>> added_later = {
-          {"integrator.refine", 0.0}};
+          {"integrator.refine", 0.0}, {"numerics.neighbor_skin", 0.0}};
       if (!x.IsDefined() && y.IsDefined() && y.IsScalar()) {
         bool same_default = false;
         for (const auto& [key, def] : added_later)

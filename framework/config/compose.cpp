@@ -70,6 +70,7 @@ Composition compose(const Scenario& sc, const ComposeFailure& failed) {
   c.medium = sc.medium;
   c.seed = sc.seed;
   c.pair_table = static_cast<int>(sc.numerics["pair_table"]);
+  c.neighbor_skin = sc.numerics["neighbor_skin"];
   auto add = [&](const std::string& name, const Params& p, const std::string& path, std::size_t k) {
     try {
       c.add(name, p);

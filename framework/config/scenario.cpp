@@ -170,7 +170,11 @@ Schema numerics_schema() {
                            "tabulate the non-contact pair force (cubic Hermite, this many "
                            "intervals per octave of h - h_x from 0.05 nm); 0: analytic");
   table.integer = true;
-  s.params = {table};
+  ParamSpec skin = ranged("neighbor_skin", "R_p", 0, 0, 1,
+                          "the neighbour list's skin; 0: adaptive (from 0.05 R_p, set at each "
+                          "build so that a list lasts about 250 evaluations, within "
+                          "0.02-0.5 R_p)");
+  s.params = {table, skin};
   return s;
 }
 

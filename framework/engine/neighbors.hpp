@@ -41,6 +41,15 @@ class NeighborList {
   // The box of the next build (a sheared box at its current offset), the
   // list kept until then.
   void set_box(const Box<D>& box) { box_ = box; }
+  // The skin and r_near of the next build; call it right before build(), as
+  // stale() measures the list it has against the skin it was built with.
+  void set_skin(double skin, double r_near) {
+    skin_ = skin;
+    r_near_ = r_near;
+  }
+  double skin() const { return skin_; }
+  // The time of the last build.
+  double built_at() const { return t0_; }
   // Whether the list may miss a pair of the n points p at time t. With
   // `blocks` (cuts of [0, n), as Scene::blocks gives them) and OpenMP, thread
   // k measures the points [blocks[k], blocks[k + 1]).

@@ -56,13 +56,12 @@ Scene::Scene(Medium medium, std::unique_ptr<Domain> domain, std::unique_ptr<Norm
     throw Error(fmt::format(
         "the contact terms need {} history values per contact; at most {} are supported",
         history_size_, kMaxHistory));
-  // Skin 0.2 R_p: at G = 6.4e4 s^-1 and dt = 1e-10 s the fastest particle needs
-  // over a hundred steps to cross half of it.
+  // The skin starts at 0.05 R_p and adapts at each build (adapt_skin).
   const double r_cut = 2 * medium_.R_p + std::max(profile_->range(), profile_->h_x());
-  // end_step looks only at the near entries: those that can reach contact
-  // (2 R_p + h_x) before the next build.
-  const double skin = 0.2 * medium_.R_p;
-  const double r_near = profile_->contact() ? 2 * medium_.R_p + profile_->h_x() + skin : 0.0;
+  skin_min_ = kSkinMin * medium_.R_p;
+  skin_max_ = kSkinMax * medium_.R_p;
+  const double skin = kSkinStart * medium_.R_p;
+  const double r_near = r_near_for(skin);
   double u0 = 0;
   if (dim_ == 3 && !domain_->linear_shear_flow(u0)) u0 = 0;
   if (dim_ == 3)
@@ -83,6 +82,7 @@ std::unique_ptr<Scene> Scene::build(Composition c, bool place) {
   auto scene = std::make_unique<Scene>(c.medium, std::move(c.domain), std::move(profile),
                                        std::move(c.contact_terms), std::move(c.wall_terms),
                                        std::move(c.particle_terms));
+  scene->fix_neighbor_skin(c.neighbor_skin);
   scene->thermal_ = std::move(c.thermal_noise);
   if (scene->thermal_) scene->thermal_->set_seed(c.seed);
   if (place) {
@@ -152,6 +152,41 @@ void Scene::set_exact_drag(bool on) {
   }
 }
 
+void Scene::fix_neighbor_skin(double in_R_p) {
+  if (neighbor_builds() > 0) throw Error("the neighbour skin is fixed before the first build only");
+  if (!(in_R_p > 0)) return;
+  skin_min_ = skin_max_ = in_R_p * medium_.R_p;
+  neighbors_.set_skin(skin_min_, r_near_for(skin_min_));
+  neighbors3_.set_skin(skin_min_, r_near_for(skin_min_));
+}
+
+double Scene::r_near_for(double skin) const {
+  // end_step looks only at the near entries: those that can reach contact
+  // (2 R_p + h_x) before the next build.
+  return profile_->contact() ? 2 * medium_.R_p + profile_->h_x() + skin : 0.0;
+}
+
+template <int D>
+void Scene::adapt_skin(NeighborList<D>& nl, double t) const {
+  // A wider skin makes more pairs to visit at every step and more near
+  // entries for end_step; a narrower one, builds more often. A build costs
+  // about five steps: the skin is widened by half when the list lasted fewer
+  // than kListEvaluations / 2 evaluations, narrowed by a third when it lasted
+  // more than 2 kListEvaluations, so that the builds take a few per cent.
+  // Only for a list that displacements made stale (not a state from before
+  // the build, not the first). Which pairs interact, and the order in which
+  // they are summed, do not depend on the skin: only the time does.
+  const std::uint64_t lasted = rhs_evaluations_ - evaluations_at_build_;
+  evaluations_at_build_ = rhs_evaluations_;
+  if (nl.builds() == 0 || !(t > nl.built_at())) return;
+  double skin = nl.skin();
+  if (lasted < kListEvaluations / 2)
+    skin = std::min(skin_max_, 1.5 * skin);
+  else if (lasted > 2 * kListEvaluations)
+    skin = std::max(skin_min_, skin / 1.5);
+  nl.set_skin(skin, r_near_for(skin));
+}
+
 void Scene::ensure_neighbors(const State& s) const {
   // The displacements measured by the threads' blocks of particles.
   const std::vector<std::size_t>& cut = blocks(s.size(), threads_for(s.size()));
@@ -162,11 +197,15 @@ void Scene::ensure_neighbors(const State& s) const {
     if (neighbors3_.stale(s.t, p, s.size(), &cut)) {
       // A sheared box's images move: the list is built at the offset of now.
       if (box3_.sheared()) neighbors3_.set_box(box3_at(s.t));
+      adapt_skin(neighbors3_, s.t);
       neighbors3_.build(s.t, p, s.size());
     }
   } else {
     const NeighborList<2>::Points p{s.x.data(), s.y.data()};
-    if (neighbors_.stale(s.t, p, s.size(), &cut)) neighbors_.build(s.t, p, s.size());
+    if (neighbors_.stale(s.t, p, s.size(), &cut)) {
+      adapt_skin(neighbors_, s.t);
+      neighbors_.build(s.t, p, s.size());
+    }
   }
   if (slots_build_ == neighbor_builds()) return;
   slots_build_ = neighbor_builds();

@@ -151,6 +151,12 @@ class Scene {
   std::uint64_t neighbor_builds() const {
     return dim_ == 3 ? neighbors3_.builds() : neighbors_.builds();
   }
+  // The skin of the neighbour list now (it adapts at each build: Scene::
+  // adapt_skin).
+  double neighbor_skin() const { return dim_ == 3 ? neighbors3_.skin() : neighbors_.skin(); }
+  // numerics.neighbor_skin: a fixed skin of this many R_p from the first
+  // build on (0: adaptive). Before the first build only.
+  void fix_neighbor_skin(double in_R_p);
 
   // The dimension of the scene (its domain's): 2 or 3.
   int dimension() const { return dim_; }
@@ -302,8 +308,21 @@ class Scene {
   double mass_ = 0, inertia_ = 0;
   mutable std::uint64_t rhs_evaluations_ = 0;
   static constexpr int kMaxHistory = 16;
+  // The neighbour-list skin in units of R_p: where it starts, its bounds.
+  // And the evaluations a list should last (adapt_skin).
+  static constexpr double kSkinStart = 0.05, kSkinMin = 0.02, kSkinMax = 0.5;
+  static constexpr std::uint64_t kListEvaluations = 250;
   mutable NeighborList<2> neighbors_;
   mutable NeighborList<3> neighbors3_;
+  // The skin's adaptation (adapt_skin): its bounds, and the evaluations at
+  // the last build.
+  double skin_min_ = 0, skin_max_ = 0;
+  mutable std::uint64_t evaluations_at_build_ = 0;
+  // Before a build that a displacement made necessary: the skin for the
+  // next list from how long the last one lasted.
+  template <int D>
+  void adapt_skin(NeighborList<D>& nl, double t) const;
+  double r_near_for(double skin) const;
   mutable std::vector<Spill> spills_;  // one per chunk
   mutable std::vector<double> thread_seconds_;
 };
