@@ -190,7 +190,9 @@ void export_lammps_params(const std::string& path, const Scene& s, const Scenari
   var("Vwall", V, "m s^-1, the upper wall");
   var("drag", 6 * pi * m.eta_F * m.R_p, "N s m^-1, Stokes");
   var("rotdrag", 8 * pi * m.eta_F * m.R_p * m.R_p * m.R_p, "N m s, fluid torque (not in LAMMPS)");
-  var("skin", 0.2 * m.R_p, "m");
+  // LAMMPS's skin: 0.1 R_p, where a scan of 0.05, 0.1 and 0.2 R_p found it
+  // fastest within 1 % in every scene (docs/performance.md).
+  var("skin", 0.1 * m.R_p, "m");
   var("range", range, "m, non-contact range");
   var("cutoff", 2 * m.R_p + std::max(range, std::isfinite(h_x) ? h_x : 0.0), "m, centre distance");
   var("dt", sc.integrator.has("dt") ? sc.integrator["dt"] : 1e-10, "s");

@@ -56,6 +56,28 @@ integrator: { kind: verlet, dt: 1e-10 }
 run:      { t_end: 1e-8, sample_dt: 1e-9 }
 )";
 
+// The same physics in 3D (with twisting, a low barrier so that contacts
+// form): about 1760 spheres in a 1.6 x 1.2 x 1.2 um shear_cell_3d.
+const char* kCell3 = R"(scenario: threads3
+seed: 5
+material: { R_p: 50e-9, rho_p: 1050, E: 40e6, nu: 0.2, gamma: 3e-3 }
+fluid:    { eta_F: 1.0e-3, T: 298.15, eps_r: 78.5 }
+domain:   { kind: shear_cell_3d, L: 1.6e-6, H: 1.2e-6, W: 1.2e-6, phi: 0.40, G: 1.0e7, min_gap: 1e-9 }
+interactions:
+  vdw:                { A_H: 1.3e-20, h_cut: 30e-9 }
+  edl:                { psi0: -0.010, kappa_inv: 1e-9, h_cut: 30e-9 }
+  jkr_shifted:        {}
+  normal_dissipation: { alpha_f: 0.34 }
+  sliding:            { mu_f: 0.3 }
+  rolling:            { theta_crit: 0.01 }
+  twisting:           { mu_f: 0.3 }
+  hydration_wall:     { F0: 2e8, delta0: 3e-10 }
+  stokes_drag:        {}
+  fluid_torque:       {}
+integrator: { kind: verlet, dt: 1e-10 }
+run:      { t_end: 1e-8, sample_dt: 1e-9 }
+)";
+
 constexpr int kSteps = 100;
 constexpr double kDt = 1e-10;
 
@@ -121,30 +143,51 @@ TEST_CASE("threads: the same thread count twice gives bit-identical runs") {
 
 TEST_CASE("threads: the forces do not depend on how the threads share the chunks") {
 #ifdef _OPENMP
-  ThreadCount tc(2);
-  const Scenario sc = parse_scenario(kCell, "<threads>");
-  auto scene = Scene::build(compose(sc));
-  auto in = Registry::global().make<Integrator>(sc.integrator_kind, sc.integrator, sc.medium);
-  for (int k = 1; k <= kSteps; ++k) in->advance_to(*scene, k * kDt);
-  REQUIRE(!scene->contacts().empty());
-  const std::size_t n = scene->state.size();
-  // Even, and far to either side: each thread's block differs.
-  const std::vector<std::vector<double>> shares{{1, 1}, {30, 1}, {1, 30}};
-  std::vector<Forces> f(shares.size());
-  std::vector<std::size_t> split;
-  for (std::size_t k = 0; k < shares.size(); ++k) {
-    scene->share_chunks(n, shares[k]);
-    split.push_back(scene->blocks(n, 2)[1]);
-    std::vector<double> rate(scene->history.size());
-    scene->compute(scene->state, scene->history.data(), f[k], rate.data());
-  }
-  CHECK(split[1] > split[0]);
-  CHECK(split[2] < split[0]);
-  for (std::size_t k = 1; k < shares.size(); ++k) {
-    CAPTURE(k);
-    CHECK((f[k].fx == f[0].fx).all());
-    CHECK((f[k].fy == f[0].fy).all());
-    CHECK((f[k].torque == f[0].torque).all());
+  // In 2D and in 3D: each thread sums its run of chunks from the last one
+  // down, straight into the forces, and spills onto the later runs only.
+  for (const char* text : {kCell, kCell3}) {
+    ThreadCount tc(2);
+    const Scenario sc = parse_scenario(text, "<threads>");
+    CAPTURE(sc.name);
+    auto scene = Scene::build(compose(sc));
+    auto in = Registry::global().make<Integrator>(sc.integrator_kind, sc.integrator, sc.medium);
+    for (int k = 1; k <= kSteps; ++k) in->advance_to(*scene, k * kDt);
+    REQUIRE(!scene->contacts().empty());
+    const std::size_t n = scene->state.size();
+    // Even, and far to either side: each thread's block differs.
+    const std::vector<std::vector<double>> shares{{1, 1}, {30, 1}, {1, 30}};
+    std::vector<Forces> f(shares.size());
+    std::vector<std::size_t> split;
+    for (std::size_t k = 0; k < shares.size(); ++k) {
+      scene->share_chunks(n, shares[k]);
+      split.push_back(scene->blocks(n, 2)[1]);
+      std::vector<double> rate(scene->history.size());
+      scene->compute(scene->state, scene->history.data(), f[k], rate.data());
+    }
+    CHECK(split[1] > split[0]);
+    CHECK(split[2] < split[0]);
+    for (std::size_t k = 1; k < shares.size(); ++k) {
+      CAPTURE(k);
+      CHECK((f[k].fx == f[0].fx).all());
+      CHECK((f[k].fy == f[0].fy).all());
+      CHECK((f[k].torque == f[0].torque).all());
+      CHECK((f[k].fz == f[0].fz).all());
+      CHECK((f[k].torque_x == f[0].torque_x).all());
+      CHECK((f[k].torque_y == f[0].torque_y).all());
+    }
+    // And they are those of the serial loop up to the order of the sums.
+    Forces serial;
+    {
+      ThreadCount one(1);
+      scene->compute(scene->state, scene->history.data(), serial, nullptr);
+    }
+    const double scale = serial.fx.abs().maxCoeff() + serial.fy.abs().maxCoeff();
+    CHECK(max_diff(f[0].fx, serial.fx) <= 1e-13 * scale);
+    CHECK(max_diff(f[0].fy, serial.fy) <= 1e-13 * scale);
+    if (scene->state.three_d()) {
+      CHECK(f[0].fz.size() == static_cast<Eigen::Index>(n));
+      CHECK(max_diff(f[0].fz, serial.fz) <= 1e-13 * scale);
+    }
   }
 #endif
 }

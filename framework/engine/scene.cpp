@@ -398,12 +398,15 @@ void Scene::compute(const State& s, const double* hist, Forces& f, double* hist_
   }
   // Each chunk of the particles (blocks()) is done apart: its forces
   // cleared, its particle and wall forces added and the pairs of its rows
-  // summed, straight into the forces of its own particles and into its
-  // spill for those of later chunks (a pair's second particle has the
-  // higher number; with the particles sorted in bands of y, few pairs reach
-  // across a cut). After a barrier each chunk adds the spills onto it in
-  // chunk order. The threads take their runs of chunks; the time each
-  // takes sets the runs of later evaluations.
+  // summed (a pair's second particle has the higher number). The threads
+  // take runs of chunks, each run from its last chunk down: a chunk's pairs
+  // then add to the later chunks of the same run straight away, after those
+  // chunks' own terms and after the chunks above, and to the chunks of later
+  // runs through its spill. After a barrier each chunk adds the spills onto
+  // it, from the chunk below it down. Every particle of chunk u so sums its
+  // own chunk's terms first, then those of the chunks u - 1, u - 2, ..., 0 in
+  // turn, whichever runs the threads take; the time each takes sets the runs
+  // of later evaluations.
   const std::vector<std::size_t>& cut = blocks(n, threads);
   const auto team = static_cast<std::size_t>(threads);
   const std::size_t chunks = chunk_cut_.size() - 1;
@@ -423,17 +426,22 @@ void Scene::compute(const State& s, const double* hist, Forces& f, double* hist_
   f.torque_y.resize(n3);
   const std::array<double*, 6> out{f.fx.data(), f.fy.data(),       f.torque.data(),
                                    f.fz.data(), f.torque_x.data(), f.torque_y.data()};
-  auto own = [&](std::size_t c) {
+  // Chunk c of a run whose particles end at run_end.
+  auto own = [&](std::size_t c, std::size_t run_end) {
     const std::size_t lo = chunk_cut_[c], hi = chunk_cut_[c + 1];
     for (int k = 0; k < width; ++k) std::fill(out[k] + lo, out[k] + hi, 0.0);
     const double gap = particle_forces(s, lo, hi, f);
     Spill& sp = spills_[c];
     for (auto& to : sp.to) to.clear();
+    sp.direct_to = run_end;
     sp.near = rows_into(lo, hi, f, &sp);
     sp.near.wall_gap = gap;
   };
+  auto run = [&](std::size_t first, std::size_t last) {  // chunks [first, last)
+    for (std::size_t c = last; c-- > first;) own(c, chunk_cut_[last]);
+  };
   auto gather = [&](std::size_t u) {
-    for (std::size_t c = 0; c < u; ++c)
+    for (std::size_t c = u; c-- > 0;)
       for (const SpillEntry& e : spills_[c].to[u])
         for (int k = 0; k < width; ++k) out[k][e.j] += e.v[k];
   };
@@ -443,13 +451,10 @@ void Scene::compute(const State& s, const double* hist, Forces& f, double* hist_
     if (static_cast<std::size_t>(omp_get_num_threads()) != team) {
       // A smaller team than asked for (OMP_THREAD_LIMIT, a nested region):
       // its first thread takes every chunk in turn.
-      if (me == 0) {
-        for (std::size_t c = 0; c < chunks; ++c) own(c);
-        for (std::size_t c = 0; c < chunks; ++c) gather(c);
-      }
+      if (me == 0) run(0, chunks);  // one run: no spills
     } else {
       const double t0 = omp_get_wtime();
-      for (std::size_t c = team_cut_[me]; c < team_cut_[me + 1]; ++c) own(c);
+      run(team_cut_[me], team_cut_[me + 1]);
       thread_seconds_[me] = omp_get_wtime() - t0;
 #pragma omp barrier
       for (std::size_t c = team_cut_[me]; c < team_cut_[me + 1]; ++c) gather(c);
@@ -498,9 +503,8 @@ Approach Scene::pair_rows(const State& s, std::size_t begin, std::size_t end, co
   [[maybe_unused]] double* fz = D == 3 ? f.fz.data() : nullptr;
   [[maybe_unused]] const Box3 box3 = box3_at(s.t);
   // The forces on a pair's second particle go straight into f, or for the
-  // particles of later chunks into the spill onto that chunk.
-  const std::size_t j_from =
-      spill ? chunk_cut_[spill->chunk + 1] : std::numeric_limits<std::size_t>::max();
+  // particles of later threads' chunks into the spill onto that chunk.
+  const std::size_t j_from = spill ? spill->direct_to : std::numeric_limits<std::size_t>::max();
   auto spill_to = [&](std::size_t j, double a0, double a1, double a2, double a3, double a4,
                       double a5) __attribute__((noinline)) {
     const auto u = static_cast<std::size_t>(

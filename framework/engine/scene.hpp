@@ -210,14 +210,16 @@ class Scene {
   double kinetic_energy(const State& s) const;
 
  private:
-  // What a chunk's pairs add to the particles of later chunks: an entry per
-  // write (fx, fy, torque, fz, torque_x, torque_y), by the chunk written to.
+  // What a chunk's pairs add to the particles of later threads' chunks: an
+  // entry per write (fx, fy, torque, fz, torque_x, torque_y), by the chunk
+  // written to. Particles below `direct_to` (the end of the thread's run of
+  // chunks) are written straight into the forces.
   struct SpillEntry {
     std::uint32_t j;
     double v[6];
   };
   struct Spill {
-    std::size_t chunk = 0;
+    std::size_t chunk = 0, direct_to = 0;
     std::vector<std::vector<SpillEntry>> to;  // per chunk
     Approach near;
   };
