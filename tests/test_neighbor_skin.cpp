@@ -80,15 +80,12 @@ void check_same_run(const Run& a, const Run& b) {
   CHECK(a.history == b.history);
 }
 
-}  // namespace
-
-TEST_CASE("neighbour skin: a sheared 2D cell with contacts runs the same bit for bit at any skin") {
-  // 230 discs at G = 6e5 s^-1 for 4e-7 s (4000 steps): contacts form, and
-  // the list is built tens of times at the narrow skins.
-  const std::string cell = "{ kind: shear_cell_2d, L: 3e-6, phi: 0.4, G: 6e5 }";
-  const Run adaptive = run(cell, "", 0, 4e-7, 1e-10);
-  const Run narrow = run(cell, "", 0.03, 4e-7, 1e-10);
-  const Run wide = run(cell, "", 0.4, 4e-7, 1e-10);
+// The cell stepped 4e-7 s at dt = 1e-10 s with the adaptive skin, 0.03 R_p
+// and 0.4 R_p: contacts formed, the lists differed, the runs did not.
+void check_any_skin(const std::string& cell, const std::string& extra) {
+  const Run adaptive = run(cell, extra, 0, 4e-7, 1e-10);
+  const Run narrow = run(cell, extra, 0.03, 4e-7, 1e-10);
+  const Run wide = run(cell, extra, 0.4, 4e-7, 1e-10);
   CAPTURE(adaptive.builds);
   CAPTURE(narrow.builds);
   CAPTURE(wide.builds);
@@ -100,21 +97,19 @@ TEST_CASE("neighbour skin: a sheared 2D cell with contacts runs the same bit for
   check_same_run(adaptive, wide);
 }
 
+}  // namespace
+
+TEST_CASE("neighbour skin: a sheared 2D cell with contacts runs the same bit for bit at any skin") {
+  // 230 discs at G = 6e5 s^-1 for 4e-7 s (4000 steps): contacts form, and
+  // the list is built tens of times at the narrow skins.
+  check_any_skin("{ kind: shear_cell_2d, L: 3e-6, phi: 0.4, G: 6e5 }", "");
+}
+
 TEST_CASE("neighbour skin: a 3D Lees-Edwards cell runs the same bit for bit at any skin") {
   // Bulk shear at G = 2e6 s^-1: the images slide by a tenth of the box in
   // 4e-7 s, and the list is rebuilt at the moving offset.
-  const std::string cell =
-      "{ kind: lees_edwards_3d, L: 0.8e-6, H: 0.6e-6, W: 0.6e-6, phi: 0.4, G: 2e6 }";
-  const Run adaptive = run(cell, "  twisting: {}\n", 0, 4e-7, 1e-10);
-  const Run narrow = run(cell, "  twisting: {}\n", 0.03, 4e-7, 1e-10);
-  const Run wide = run(cell, "  twisting: {}\n", 0.4, 4e-7, 1e-10);
-  CAPTURE(adaptive.builds);
-  CAPTURE(narrow.builds);
-  CAPTURE(wide.builds);
-  CHECK(adaptive.contacts.size() > 0);
-  CHECK(narrow.builds > 2 * wide.builds);
-  check_same_run(adaptive, narrow);
-  check_same_run(adaptive, wide);
+  check_any_skin("{ kind: lees_edwards_3d, L: 0.8e-6, H: 0.6e-6, W: 0.6e-6, phi: 0.4, G: 2e6 }",
+                 "  twisting: {}\n");
 }
 
 TEST_CASE("neighbour skin: it widens under fast shear and narrows where a list outlasts its use") {

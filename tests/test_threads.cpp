@@ -56,28 +56,6 @@ integrator: { kind: verlet, dt: 1e-10 }
 run:      { t_end: 1e-8, sample_dt: 1e-9 }
 )";
 
-// The same physics in 3D (with twisting, a low barrier so that contacts
-// form): about 1760 spheres in a 1.6 x 1.2 x 1.2 um shear_cell_3d.
-const char* kCell3 = R"(scenario: threads3
-seed: 5
-material: { R_p: 50e-9, rho_p: 1050, E: 40e6, nu: 0.2, gamma: 3e-3 }
-fluid:    { eta_F: 1.0e-3, T: 298.15, eps_r: 78.5 }
-domain:   { kind: shear_cell_3d, L: 1.6e-6, H: 1.2e-6, W: 1.2e-6, phi: 0.40, G: 1.0e7, min_gap: 1e-9 }
-interactions:
-  vdw:                { A_H: 1.3e-20, h_cut: 30e-9 }
-  edl:                { psi0: -0.010, kappa_inv: 1e-9, h_cut: 30e-9 }
-  jkr_shifted:        {}
-  normal_dissipation: { alpha_f: 0.34 }
-  sliding:            { mu_f: 0.3 }
-  rolling:            { theta_crit: 0.01 }
-  twisting:           { mu_f: 0.3 }
-  hydration_wall:     { F0: 2e8, delta0: 3e-10 }
-  stokes_drag:        {}
-  fluid_torque:       {}
-integrator: { kind: verlet, dt: 1e-10 }
-run:      { t_end: 1e-8, sample_dt: 1e-9 }
-)";
-
 constexpr int kSteps = 100;
 constexpr double kDt = 1e-10;
 
@@ -145,10 +123,16 @@ TEST_CASE("threads: the forces do not depend on how the threads share the chunks
 #ifdef _OPENMP
   // In 2D and in 3D: each thread sums its run of chunks from the last one
   // down, straight into the forces, and spills onto the later runs only.
-  for (const char* text : {kCell, kCell3}) {
+  // The 3D cell: about 1760 spheres in 1.6 x 1.2 x 1.2 um, the same physics
+  // with a low barrier so that contacts form.
+  const std::vector<std::vector<std::string>> cells{
+      {},
+      {"domain.kind=shear_cell_3d", "domain.L=1.6e-6", "domain.H=1.2e-6", "domain.W=1.2e-6",
+       "interactions.edl.psi0=-0.010"}};
+  for (const auto& sets : cells) {
     ThreadCount tc(2);
-    const Scenario sc = parse_scenario(text, "<threads>");
-    CAPTURE(sc.name);
+    const Scenario sc = parse_scenario(kCell, "<threads>", sets);
+    CAPTURE(sets.size());
     auto scene = Scene::build(compose(sc));
     auto in = Registry::global().make<Integrator>(sc.integrator_kind, sc.integrator, sc.medium);
     for (int k = 1; k <= kSteps; ++k) in->advance_to(*scene, k * kDt);
