@@ -350,6 +350,17 @@ ClusterStats find_aggregates(const Eigen::ArrayXd& x, const Eigen::ArrayXd& y,
   }
   const BondGraph bg = g.dim == 3 ? bond_graph<3>({x.data(), y.data(), z.data()}, n, g)
                                   : bond_graph<2>({x.data(), y.data()}, n, g);
+  if (bg.edges.empty()) {
+    // No bond: every particle is a component of its own, numbered as it is
+    // (what the graph search below gives, without it; a stable suspension
+    // is sampled so for most of its run).
+    st.largest = 1;
+    if (labels) {
+      labels->resize(n);
+      for (std::size_t i = 0; i < n; ++i) (*labels)[i] = static_cast<int>(i);
+    }
+    return st;
+  }
 
   // A compressed-sparse-row graph rather than an adjacency_list: built from
   // the edge list in O(E) without an allocation per vertex or edge, it labels

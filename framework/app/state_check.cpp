@@ -76,10 +76,14 @@ std::string state_problem(const Scene& scene, const State& s, double R_p) {
 std::string escape_problem(const Scenario& sc, const Scene& scene, const State& s) {
   const Domain& d = scene.domain();
   const bool three = s.three_d();
+  // The scene's boxes, taken once (the domain makes its box anew at every
+  // call; this runs after every sample).
+  const Box2& box2 = scene.box();
+  const Box3& box3 = scene.box3();
   for (std::size_t i = 0; i < s.size(); ++i) {
     const double x = s.x[i], y = s.y[i], z = three ? s.z[i] : 0.0;
     const bool finite = std::isfinite(x) && std::isfinite(y) && std::isfinite(z);
-    if (finite && (three ? d.contains(x, y, z) : d.contains(x, y))) continue;
+    if (finite && (three ? box3.contains({x, y, z}) : box2.contains({x, y}))) continue;
     std::string where = "outside the domain";
     for (const Wall& w : d.walls())
       if (!(w.side * (y - w.y) >= 0)) where = fmt::format("beyond the wall at y = {:.6g} m", w.y);
