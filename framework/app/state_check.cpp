@@ -16,8 +16,19 @@
 
 namespace coagulum {
 
+namespace {
+
+// Whether particle i's centre lies in the domain, on the scene's boxes (the
+// domain makes its box anew at every call; the escape check runs after
+// every sample).
+bool inside(const Scene& scene, const State& s, std::size_t i) {
+  return s.three_d() ? scene.box3().contains({s.x[i], s.y[i], s.z[i]})
+                     : scene.box().contains({s.x[i], s.y[i]});
+}
+
+}  // namespace
+
 std::string state_problem(const Scene& scene, const State& s, double R_p) {
-  const Domain& d = scene.domain();
   const std::size_t n = s.size();
   const bool three = scene.dimension() == 3;
   if (s.dim != scene.dimension())
@@ -41,22 +52,22 @@ std::string state_problem(const Scene& scene, const State& s, double R_p) {
           "particle {} has a value that is not finite (z = {}, vz = {}, omega_x = {}, "
           "omega_y = {})",
           i, s.z[i], s.vz[i], s.omega_x[i], s.omega_y[i]);
-    if (three && !d.contains(s.x[i], s.y[i], s.z[i]))
+    if (three && !inside(scene, s, i))
       return fmt::format(
           "particle {} at (x, y, z) = ({:.6g}, {:.6g}, {:.6g}) m is outside the domain", i, s.x[i],
           s.y[i], s.z[i]);
-    if (!three && !d.contains(s.x[i], s.y[i]))
+    if (!three && !inside(scene, s, i))
       return fmt::format("particle {} at (x, y) = ({:.6g}, {:.6g}) m is outside the domain", i,
                          s.x[i], s.y[i]);
   }
   // Sorted by x (wrapped, with the images of the first R_p beyond the period),
   // each centre needs comparing only with those less than R_p further on.
-  const bool periodic = three ? scene.box3().periodic(0) : d.periodic_x();
-  const double L = periodic ? (three ? scene.box3().period(0) : d.Lx()) : 0;
+  const bool periodic = three ? scene.box3().periodic(0) : scene.box().periodic(0);
+  const double L = periodic ? (three ? scene.box3().period(0) : scene.box().period(0)) : 0;
   std::vector<std::pair<double, std::size_t>> by_x;
   by_x.reserve(n);
   for (std::size_t i = 0; i < n; ++i) {
-    const double x = three ? scene.box3().wrap(0, s.x[i]) : d.box().wrap(0, s.x[i]);
+    const double x = three ? scene.box3().wrap(0, s.x[i]) : scene.box().wrap(0, s.x[i]);
     by_x.emplace_back(x, i);
     if (L > 0 && x < R_p) by_x.emplace_back(x + L, i);
   }
@@ -76,14 +87,10 @@ std::string state_problem(const Scene& scene, const State& s, double R_p) {
 std::string escape_problem(const Scenario& sc, const Scene& scene, const State& s) {
   const Domain& d = scene.domain();
   const bool three = s.three_d();
-  // The scene's boxes, taken once (the domain makes its box anew at every
-  // call; this runs after every sample).
-  const Box2& box2 = scene.box();
-  const Box3& box3 = scene.box3();
   for (std::size_t i = 0; i < s.size(); ++i) {
     const double x = s.x[i], y = s.y[i], z = three ? s.z[i] : 0.0;
     const bool finite = std::isfinite(x) && std::isfinite(y) && std::isfinite(z);
-    if (finite && (three ? box3.contains({x, y, z}) : box2.contains({x, y}))) continue;
+    if (finite && inside(scene, s, i)) continue;
     std::string where = "outside the domain";
     for (const Wall& w : d.walls())
       if (!(w.side * (y - w.y) >= 0)) where = fmt::format("beyond the wall at y = {:.6g} m", w.y);
