@@ -44,6 +44,7 @@ find_package(HDF5 REQUIRED COMPONENTS C CXX)
 if(HDF5_IS_PARALLEL)
   message(FATAL_ERROR "coagulum needs the serial HDF5 (libhdf5-dev), found a parallel one")
 endif()
+find_package(Threads REQUIRED)
 if(COAGULUM_OPENMP)
   find_package(OpenMP REQUIRED)
 endif()
@@ -68,7 +69,7 @@ target_include_directories(coagulum_core PUBLIC $<BUILD_INTERFACE:${CMAKE_CURREN
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/coagulum>)
 target_compile_definitions(coagulum_core PUBLIC COAGULUM_VERSION="${PROJECT_VERSION}")
 target_link_libraries(coagulum_core PUBLIC Eigen3::Eigen yaml-cpp spdlog::spdlog fmt::fmt
-  Boost::graph Boost::headers ${CMAKE_DL_LIBS}
+  Boost::graph Boost::headers Threads::Threads ${CMAKE_DL_LIBS}
   PRIVATE SUNDIALS::cvode SUNDIALS::arkode SUNDIALS::nvecserial SUNDIALS::sunnonlinsolfixedpoint
   hdf5::hdf5 hdf5::hdf5_cpp)
 if(COAGULUM_OPENMP)

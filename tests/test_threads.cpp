@@ -216,10 +216,10 @@ TEST_CASE("threads: 1 and 2 threads agree up to round-off after 100 steps") {
 
 #ifdef _OPENMP
 TEST_CASE("threads: a team smaller than asked for gives the forces of the serial loop") {
-  // Inside an enclosing parallel region (nesting off) the force loop's region
-  // runs with one thread although omp_get_max_threads() still says 2. Before,
-  // the buffer of the absent second thread was added all the same: stale forces
-  // from an earlier evaluation, or (never filled) a crash.
+  // Inside an enclosing parallel region (nesting off) the force loop runs on
+  // one thread although omp_get_max_threads() still says 2. Once, the buffer
+  // of the absent second thread was added all the same: stale forces from an
+  // earlier evaluation, or (never filled) a crash.
   const Scenario sc = parse_scenario(kCell, "<threads>");
   auto scene = Scene::build(compose(sc));
   auto in = Registry::global().make<Integrator>(sc.integrator_kind, sc.integrator, sc.medium);

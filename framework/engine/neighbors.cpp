@@ -4,9 +4,8 @@
 
 #include <algorithm>
 #include <cmath>
-#ifdef _OPENMP
-#include <omp.h>
-#endif
+#include <cstring>
+#include <type_traits>
 
 namespace coagulum {
 
@@ -23,54 +22,57 @@ void NeighborList<D>::configure(double r_cut, double skin, const Box<D>& box, do
 }
 
 template <int D>
-bool NeighborList<D>::stale(double t, const Points& p, std::size_t n,
-                            const std::vector<std::size_t>* blocks) const {
-  if (start_.empty() || n != p0_[0].size()) return true;
+double NeighborList<D>::displacement2(double t, const Points& p, std::size_t lo,
+                                      std::size_t hi) const {
   const double dt = t - t0_;
-  if (dt < 0) return true;  // a state from before the build
-  // A pair outside the list at the build (centre distance > r_cut + skin) is
-  // inside r_cut now only if its relative displacement exceeds the skin: at
-  // most both non-affine displacements plus the shear of their height
-  // difference, which is below r_cut + skin for any pair that close now.
   const double shear = G_ * dt, drift = u0_ * dt;
   // The arrays as locals: the loop then loads no pointer per particle.
   const Points now = p;
   Points then;
   for (int k = 0; k < D; ++k) then[k] = p0_[k].data();
-  // The largest squared displacement from the affine motion over [lo, hi).
-  auto largest = [&](std::size_t lo, std::size_t hi) {
-    double m2 = 0;
-    for (std::size_t i = lo; i < hi; ++i) {
-      const double dx = now[0][i] - then[0][i] - shear * then[1][i] - drift;
-      double d2 = dx * dx;
-      for (int k = 1; k < D; ++k) {
-        const double d = now[k][i] - then[k][i];
-        d2 += d * d;
-      }
-      m2 = std::max(m2, d2);
-    }
-    return m2;
+  // Two particles at a time in each of two running maxima (a maximum is
+  // the same in any order), then the rest one by one.
+  using V = double __attribute__((vector_size(16)));
+  auto load = [](const double* a) {
+    V v;
+    std::memcpy(&v, a, sizeof v);
+    return v;
   };
-  double m2 = 0;
-  const std::size_t team = blocks && blocks->size() > 2 ? blocks->size() - 1 : 1;
-  if (team == 1) {
-    m2 = largest(0, n);
-  } else {
-#ifdef _OPENMP
-    const std::vector<std::size_t>& cut = *blocks;
-#pragma omp parallel num_threads(static_cast <int>(team)) reduction(max : m2)
-    {
-      const auto me = static_cast<std::size_t>(omp_get_thread_num());
-      const auto got = static_cast<std::size_t>(omp_get_num_threads());
-      if (got == team)
-        m2 = largest(cut[me], cut[me + 1]);
-      else if (me == 0)
-        m2 = largest(0, n);
+  auto d2 = [&](std::size_t i, auto zero) {
+    using T = decltype(zero);
+    auto at = [&](const double* a) {
+      if constexpr (std::is_same_v<T, V>)
+        return load(a + i);
+      else
+        return a[i];
+    };
+    const T dx = at(now[0]) - at(then[0]) - shear * at(then[1]) - drift;
+    T s = dx * dx;
+    for (int k = 1; k < D; ++k) {
+      const T d = at(now[k]) - at(then[k]);
+      s += d * d;
     }
-#else
-    m2 = largest(0, n);
-#endif
+    return s;
+  };
+  V m0 = {0, 0}, m1 = {0, 0};
+  std::size_t i = lo;
+  for (; i + 4 <= hi; i += 4) {
+    const V a = d2(i, V{}), b = d2(i + 2, V{});
+    m0 = a > m0 ? a : m0;
+    m1 = b > m1 ? b : m1;
   }
+  double m = std::max(std::max(m0[0], m0[1]), std::max(m1[0], m1[1]));
+  for (; i < hi; ++i) m = std::max(m, d2(i, 0.0));
+  return m;
+}
+
+template <int D>
+bool NeighborList<D>::beyond_skin(double t, double m2) const {
+  // A pair outside the list at the build (centre distance > r_cut + skin) is
+  // inside r_cut now only if its relative displacement exceeds the skin: at
+  // most both non-affine displacements plus the shear of their height
+  // difference, which is below r_cut + skin for any pair that close now.
+  const double shear = G_ * (t - t0_);
   return 2 * std::sqrt(m2) + std::fabs(shear) * (r_cut_ + skin_) > skin_;
 }
 

@@ -50,11 +50,22 @@ class NeighborList {
   double skin() const { return skin_; }
   // The time of the last build.
   double built_at() const { return t0_; }
-  // Whether the list may miss a pair of the n points p at time t. With
-  // `blocks` (cuts of [0, n), as Scene::blocks gives them) and OpenMP, thread
-  // k measures the points [blocks[k], blocks[k + 1]).
-  bool stale(double t, const Points& p, std::size_t n,
-             const std::vector<std::size_t>* blocks = nullptr) const;
+  // Whether the list may miss a pair of the n points p at time t:
+  // !comparable(t, n) || beyond_skin(t, displacement2(t, p, 0, n)), the
+  // parts a caller can share among threads.
+  bool stale(double t, const Points& p, std::size_t n) const {
+    return !comparable(t, n) || beyond_skin(t, displacement2(t, p, 0, n));
+  }
+  // Whether n points at time t can be measured against the list at all.
+  bool comparable(double t, std::size_t n) const {
+    return !start_.empty() && n == p0_[0].size() && t - t0_ >= 0;
+  }
+  // The largest squared displacement of the points [lo, hi) from the
+  // affine motion since the build.
+  double displacement2(double t, const Points& p, std::size_t lo, std::size_t hi) const;
+  // Whether a largest squared displacement m2 at time t may bring a pair
+  // from outside the list into r_cut.
+  bool beyond_skin(double t, double m2) const;
   void build(double t, const Points& p, std::size_t n);
   void ensure(double t, const Points& p, std::size_t n) {
     if (stale(t, p, n)) build(t, p, n);

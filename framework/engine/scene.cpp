@@ -4,15 +4,11 @@
 
 #include <algorithm>
 #include <array>
+#include <chrono>
 #include <cmath>
 #include <limits>
 #ifdef _OPENMP
 #include <omp.h>
-#else
-// Built without OpenMP (COAGULUM_OPENMP=OFF) the parallel regions are one thread's.
-static int omp_get_thread_num() { return 0; }
-static int omp_get_num_threads() { return 1; }
-static double omp_get_wtime() { return 0; }
 #endif
 
 #include "framework/api/error.hpp"
@@ -188,13 +184,21 @@ void Scene::adapt_skin(NeighborList<D>& nl, double t) const {
 }
 
 void Scene::ensure_neighbors(const State& s) const {
-  // The displacements measured by the threads' blocks of particles.
-  const std::vector<std::size_t>& cut = blocks(s.size(), threads_for(s.size()));
+  // Whether list nl misses a pair: its particles' largest displacement
+  // measured by the threads' blocks of them.
+  auto stale = [&](const auto& nl, const auto& p) {
+    if (!nl.comparable(s.t, s.size())) return true;
+    thread_part_.assign(static_cast<std::size_t>(threads_for(s.size())), 0.0);
+    for_blocks(s.size(), [&](std::size_t lo, std::size_t hi, int k) {
+      thread_part_[static_cast<std::size_t>(k)] = nl.displacement2(s.t, p, lo, hi);
+    });
+    return nl.beyond_skin(s.t, *std::max_element(thread_part_.begin(), thread_part_.end()));
+  };
   if (neighbors_checked_) {
     // end_step_and_compute: end_step checked the list at this very state.
   } else if (dim_ == 3) {
     const NeighborList<3>::Points p{s.x.data(), s.y.data(), s.z.data()};
-    if (neighbors3_.stale(s.t, p, s.size(), &cut)) {
+    if (stale(neighbors3_, p)) {
       // A sheared box's images move: the list is built at the offset of now.
       if (box3_.sheared()) neighbors3_.set_box(box3_at(s.t));
       adapt_skin(neighbors3_, s.t);
@@ -202,7 +206,7 @@ void Scene::ensure_neighbors(const State& s) const {
     }
   } else {
     const NeighborList<2>::Points p{s.x.data(), s.y.data()};
-    if (neighbors_.stale(s.t, p, s.size(), &cut)) {
+    if (stale(neighbors_, p)) {
       adapt_skin(neighbors_, s.t);
       neighbors_.build(s.t, p, s.size());
     }
@@ -301,11 +305,21 @@ double Scene::particle_forces(const State& s, std::size_t begin, std::size_t end
 
 int Scene::threads_for(std::size_t n) const {
 #ifdef _OPENMP
-  return n >= 512 ? omp_get_max_threads() : 1;
+  // Inside an enclosing parallel region its threads are the parallelism.
+  if (n < 512 || omp_in_parallel()) return 1;
+  return std::max(1, std::min(omp_get_max_threads(), omp_get_thread_limit()));
 #else
   (void)n;
   return 1;
 #endif
+}
+
+Team& Scene::team(int threads) const {
+  if (!team_ || team_->size() != threads) {
+    team_.reset();
+    team_ = std::make_unique<Team>(threads);
+  }
+  return *team_;
 }
 
 const std::vector<std::size_t>& Scene::blocks(std::size_t n, int threads) const {
@@ -445,21 +459,16 @@ void Scene::compute(const State& s, const double* hist, Forces& f, double* hist_
       for (const SpillEntry& e : spills_[c].to[u])
         for (int k = 0; k < width; ++k) out[k][e.j] += e.v[k];
   };
-#pragma omp parallel num_threads(threads)
-  {
-    const auto me = static_cast<std::size_t>(omp_get_thread_num());
-    if (static_cast<std::size_t>(omp_get_num_threads()) != team) {
-      // A smaller team than asked for (OMP_THREAD_LIMIT, a nested region):
-      // its first thread takes every chunk in turn.
-      if (me == 0) run(0, chunks);  // one run: no spills
-    } else {
-      const double t0 = omp_get_wtime();
-      run(team_cut_[me], team_cut_[me + 1]);
-      thread_seconds_[me] = omp_get_wtime() - t0;
-#pragma omp barrier
-      for (std::size_t c = team_cut_[me]; c < team_cut_[me + 1]; ++c) gather(c);
-    }
-  }
+  Team& t = this->team(threads);
+  t.run([&](int k) {
+    const auto me = static_cast<std::size_t>(k);
+    const auto t0 = std::chrono::steady_clock::now();
+    run(team_cut_[me], team_cut_[me + 1]);
+    thread_seconds_[me] =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    t.barrier();
+    for (std::size_t c = team_cut_[me]; c < team_cut_[me + 1]; ++c) gather(c);
+  });
   Approach a;
   for (const Spill& sp : spills_) a.merge(sp.near);
   a.valid = true;
@@ -802,29 +811,30 @@ bool Scene::end_step_d() {
     any_changed = fill(0, n_near, 0);
   } else {
     const std::vector<std::size_t>& cut = blocks(state.size(), threads);
-#pragma omp parallel num_threads(threads) reduction(| : any_changed)
-    {
-      const auto me = static_cast<std::size_t>(omp_get_thread_num());
-      const auto team = static_cast<std::size_t>(omp_get_num_threads());
-      // The entries of this thread's rows (a smaller team than asked for:
-      // even shares of the entries).
-      auto entry = [&](std::size_t k) {
-        if (team != static_cast<std::size_t>(threads)) return n_near * k / team;
+    std::vector<int>& changed_by = end_step_changed_;
+    changed_by.assign(static_cast<std::size_t>(threads), 0);
+    Team& t = team(threads);
+    t.run([&](int k) {
+      const auto me = static_cast<std::size_t>(k);
+      const auto size = static_cast<std::size_t>(threads);
+      // The entries of this thread's rows.
+      auto entry = [&](std::size_t b) {
         return static_cast<std::size_t>(
-            std::lower_bound(near_rows.begin(), near_rows.end(), cut[k]) - near_rows.begin());
+            std::lower_bound(near_rows.begin(), near_rows.end(), cut[b]) - near_rows.begin());
       };
-      const std::size_t lo = me == 0 ? 0 : entry(me), hi = me + 1 == team ? n_near : entry(me + 1);
+      const std::size_t lo = me == 0 ? 0 : entry(me), hi = me + 1 == size ? n_near : entry(me + 1);
       counts[me + 1] = mark(lo, hi);
-#pragma omp barrier
-#pragma omp single
-      {
-        for (std::size_t t = 1; t <= team; ++t) counts[t] += counts[t - 1];
-        now.resize(counts[team]);
-        hist.resize(counts[team] * H);
-        geom_cache_.resize(H > 0 ? counts[team] : 0);
+      t.barrier();
+      if (me == 0) {
+        for (std::size_t u = 1; u <= size; ++u) counts[u] += counts[u - 1];
+        now.resize(counts[size]);
+        hist.resize(counts[size] * H);
+        geom_cache_.resize(H > 0 ? counts[size] : 0);
       }
-      any_changed |= fill(lo, hi, counts[me]);
-    }
+      t.barrier();
+      changed_by[me] = fill(lo, hi, counts[me]);
+    });
+    for (const int c : changed_by) any_changed |= c;
   }
   // The same number of contacts and none new: the same pairs in contact.
   const bool same_pairs = (any_changed & kNew) == 0 && now.size() == contacts_.size();

@@ -12,10 +12,7 @@
 #include "framework/api/terms.hpp"
 #include "framework/engine/neighbors.hpp"
 #include "framework/engine/profile.hpp"
-
-#ifdef _OPENMP
-#include <omp.h>
-#endif
+#include "framework/engine/team.hpp"
 
 namespace coagulum {
 
@@ -82,18 +79,16 @@ class Scene {
   // particles fewer than the three calls. Returns end_step's answer.
   bool end_step_and_compute(Forces& f, std::vector<double>& hist_rate, double dt);
 
-  // How the OpenMP threads share n particles: threads_for(n) of them (one
-  // below 512 particles). The particles are cut into chunks of about equal
-  // pair-loop cost (kChunksPerThread per thread, from the contact list
-  // alone: update_row_cost); thread k takes a contiguous run of chunks, the
-  // particles [cut[k], cut[k + 1]) of blocks(n, threads). The force loop
-  // sums each chunk's pairs apart and adds what they spill onto later
-  // chunks in chunk order, so the forces depend on the chunks alone, never
-  // on which thread took which: the runs follow the threads' measured speed
-  // (cores of unequal speed) and a run stays reproducible at a given thread
-  // count. The force loop, end_step and the integrators' per-particle
-  // passes all share the particles by blocks(), which keeps a particle's
-  // data with one core.
+  // How the threads share n particles: threads_for(n) of them (OpenMP's
+  // thread count; one below 512 particles and inside a parallel region). The particles are cut into
+  // chunks of about equal pair-loop cost (kChunksPerThread per thread, from the contact list alone:
+  // update_row_cost); thread k takes a contiguous run of chunks, the particles [cut[k], cut[k + 1])
+  // of blocks(n, threads). The force loop sums each chunk's pairs apart and adds what they spill
+  // onto later chunks in chunk order, so the forces depend on the chunks alone, never on which
+  // thread took which: the runs follow the threads' measured speed (cores of unequal speed) and a
+  // run stays reproducible at a given thread count. The force loop, end_step and the integrators'
+  // per-particle passes all share the particles by blocks(), which keeps a particle's data with one
+  // core.
   static constexpr std::size_t kChunksPerThread = 6;
   int threads_for(std::size_t n) const;
   const std::vector<std::size_t>& blocks(std::size_t n, int threads) const;
@@ -102,8 +97,8 @@ class Scene {
   // evaluation on): for tests and benchmarks of the balance.
   void share_chunks(std::size_t n, const std::vector<double>& speeds) const;
   // fn(lo, hi, k) for each block k of the particles [0, n), block k on
-  // thread k (serially with one thread, or when the team is smaller than
-  // asked for); returns the number of blocks.
+  // thread k of the scene's team (team()); serially with one thread.
+  // Returns the number of blocks.
   template <class Fn>
   int for_blocks(std::size_t n, Fn&& fn) const {
     const int threads = threads_for(n);
@@ -112,21 +107,15 @@ class Scene {
       fn(cut[0], cut[1], 0);
       return 1;
     }
-#ifdef _OPENMP
-#pragma omp parallel num_threads(threads)
-    {
-      const int me = omp_get_thread_num();
-      if (omp_get_num_threads() == threads)
-        fn(cut[me], cut[me + 1], me);
-      else if (me == 0)
-        for (int k = 0; k < threads; ++k) fn(cut[k], cut[k + 1], k);
-    }
-#else
-    // A caller built without OpenMP takes every block in turn.
-    for (int k = 0; k < threads; ++k) fn(cut[k], cut[k + 1], k);
-#endif
+    team(threads).run([&](int k) {
+      const auto u = static_cast<std::size_t>(k);
+      fn(cut[u], cut[u + 1], k);
+    });
     return threads;
   }
+  // The threads the parallel passes run on (threads of them, kept between
+  // calls while the number stays the same).
+  Team& team(int threads) const;
 
   // Renumbers the particles so that neighbours in space are near in memory
   // (bands in y, by x within a band). Only before contacts exist.
@@ -304,6 +293,7 @@ class Scene {
   // Sets the threads' runs of chunks by their speeds.
   void balance_team() const;
   std::vector<std::size_t> end_step_counts_;
+  std::vector<int> end_step_changed_;
   Box2 box_;
   Box3 box3_;
   int dim_ = 2;
@@ -327,6 +317,8 @@ class Scene {
   double r_near_for(double skin) const;
   mutable std::vector<Spill> spills_;  // one per chunk
   mutable std::vector<double> thread_seconds_;
+  mutable std::vector<double> thread_part_;  // per thread: a pass's partial result
+  mutable std::unique_ptr<Team> team_;
 };
 
 }  // namespace coagulum

@@ -1,0 +1,69 @@
+#pragma once
+// A team of threads that lasts: the calling thread and size() - 1 workers
+// that wait between tasks, spinning for a while (not under
+// OMP_WAIT_POLICY=passive) and then asleep. The parallel passes of a step
+// fork and join on it for a cache line each way; an OpenMP parallel region
+// costs several times that (docs/performance.md), and a step of a few
+// thousand particles opens four.
+#include <atomic>
+#include <chrono>
+#include <cstdint>
+#include <exception>
+#include <memory>
+#include <mutex>
+#include <thread>
+#include <vector>
+
+namespace coagulum {
+
+class Team {
+ public:
+  explicit Team(int size);
+  ~Team();
+  Team(const Team&) = delete;
+  Team& operator=(const Team&) = delete;
+
+  int size() const { return size_; }
+
+  // fn(k) on thread k of the team for each k in [0, size()), thread 0 the
+  // caller; returns when every one has returned. An exception from fn is
+  // rethrown here once all have returned (the first met). fn must not throw
+  // before a barrier() the other threads wait at. Not from within a task of
+  // the same team (Error).
+  template <class Fn>
+  void run(Fn&& fn) {
+    using F = std::remove_reference_t<Fn>;
+    run_task(Task{[](void* f, int k) { (*static_cast<F*>(f))(k); }, &fn});
+  }
+  // Within a task: waits until every thread of the team has reached it.
+  void barrier();
+
+ private:
+  struct Task {
+    void (*call)(void*, int);
+    void* fn;
+  };
+  struct alignas(64) Slot {
+    std::atomic<std::uint32_t> done{0};  // the last task finished
+  };
+  void run_task(Task task);
+  void work(int k);
+  void failed(std::exception_ptr e);
+
+  int size_;
+  std::chrono::microseconds spin_;  // how long an idle worker spins
+  // The task of generation go_ (its fields written before go_ is raised).
+  Task task_{};
+  bool stop_ = false;
+  bool running_ = false;
+  alignas(64) std::atomic<std::uint32_t> go_{0};
+  alignas(64) std::atomic<int> sleepers_{0};
+  alignas(64) std::atomic<int> arrived_{0};
+  alignas(64) std::atomic<std::uint32_t> passed_{0};
+  std::unique_ptr<Slot[]> slots_;
+  std::mutex error_mutex_;
+  std::exception_ptr error_;
+  std::vector<std::thread> workers_;
+};
+
+}  // namespace coagulum
