@@ -124,11 +124,14 @@ TEST_CASE("threads: the forces do not depend on how the threads share the chunks
   // In 2D and in 3D: each thread sums its run of chunks from the last one
   // down, straight into the forces, and spills onto the later runs only.
   // The 3D cell: about 1760 spheres in 1.6 x 1.2 x 1.2 um, the same physics
-  // with a low barrier so that contacts form.
+  // with a low barrier so that contacts form. The last, about 10 000 discs:
+  // the serial loop then takes its rows in three blocks, each particle
+  // cleared and given its own terms just before the first pair reaches it.
   const std::vector<std::vector<std::string>> cells{
       {},
       {"domain.kind=shear_cell_3d", "domain.L=1.6e-6", "domain.H=1.2e-6", "domain.W=1.2e-6",
-       "interactions.edl.psi0=-0.010"}};
+       "interactions.edl.psi0=-0.010"},
+      {"domain.L=20e-6"}};
   for (const auto& sets : cells) {
     ThreadCount tc(2);
     const Scenario sc = parse_scenario(kCell, "<threads>", sets);
@@ -168,6 +171,7 @@ TEST_CASE("threads: the forces do not depend on how the threads share the chunks
     const double scale = serial.fx.abs().maxCoeff() + serial.fy.abs().maxCoeff();
     CHECK(max_diff(f[0].fx, serial.fx) <= 1e-13 * scale);
     CHECK(max_diff(f[0].fy, serial.fy) <= 1e-13 * scale);
+    CHECK(max_diff(f[0].torque, serial.torque) <= 1e-13 * serial.torque.abs().maxCoeff());
     if (scene->state.three_d()) {
       CHECK(f[0].fz.size() == static_cast<Eigen::Index>(n));
       CHECK(max_diff(f[0].fz, serial.fz) <= 1e-13 * scale);
