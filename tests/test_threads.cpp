@@ -125,8 +125,7 @@ TEST_CASE("threads: the forces do not depend on how the threads share the chunks
   // down, straight into the forces, and spills onto the later runs only.
   // The 3D cell: about 1760 spheres in 1.6 x 1.2 x 1.2 um, the same physics
   // with a low barrier so that contacts form. The last, about 10 000 discs:
-  // the serial loop then takes its rows in three blocks, each particle
-  // cleared and given its own terms just before the first pair reaches it.
+  // 12 chunks of some 850 particles each.
   const std::vector<std::vector<std::string>> cells{
       {},
       {"domain.kind=shear_cell_3d", "domain.L=1.6e-6", "domain.H=1.2e-6", "domain.W=1.2e-6",

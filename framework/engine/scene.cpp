@@ -402,49 +402,12 @@ void Scene::compute(const State& s, const double* hist, Forces& f, double* hist_
     return pair_rows<2>(s, begin, end, hist, hist_rate, out, spill);
   };
   const int threads = threads_for(n);
-  const auto n3 = static_cast<Eigen::Index>(dim_ == 3 ? n : 0);
-  f.fx.resize(static_cast<Eigen::Index>(n));
-  f.fy.resize(static_cast<Eigen::Index>(n));
-  f.torque.resize(static_cast<Eigen::Index>(n));
-  f.fz.resize(n3);
-  f.torque_x.resize(n3);
-  f.torque_y.resize(n3);
-  const int width = dim_ == 3 ? 6 : 3;
-  const std::array<double*, 6> out{f.fx.data(), f.fy.data(),       f.torque.data(),
-                                   f.fz.data(), f.torque_x.data(), f.torque_y.data()};
   if (threads == 1) {
-    // In blocks of rows, so that a block's forces stay in cache from their
-    // clearing through the particle terms to the pairs. Before the pairs of
-    // a block, every particle they reach (a pair of row i has j > i) is
-    // cleared and given its particle and wall forces: each particle's force
-    // is summed in the order of whole passes, its own terms first and then
-    // its pairs in row order.
-    constexpr std::size_t kBlock = 4096;
-    std::size_t ready = 0;  // the particles [0, ready) have their own terms
-    double gap = std::numeric_limits<double>::infinity();
-    auto prepare = [&](std::size_t to) {
-      if (to <= ready) return;
-      for (int k = 0; k < width; ++k) std::fill(out[k] + ready, out[k] + to, 0.0);
-      gap = std::min(gap, particle_forces(s, ready, to, f));
-      ready = to;
-    };
-    // One past the highest particle the rows [lo, hi) reach (rows are sorted).
-    auto reach = [&](const auto& nl, std::size_t lo, std::size_t hi) {
-      std::size_t r = hi;
-      for (std::size_t i = lo; i < hi; ++i)
-        if (nl.end(i) != nl.begin(i)) r = std::max<std::size_t>(r, nl.end(i)[-1] + std::size_t{1});
-      return r;
-    };
-    Approach a;
-    for (std::size_t lo = 0; lo < rows; lo += kBlock) {
-      const std::size_t hi = std::min(rows, lo + kBlock);
-      prepare(std::min(n, dim_ == 3 ? reach(neighbors3_, lo, hi) : reach(neighbors_, lo, hi)));
-      a.merge(rows_into(lo, hi, f, nullptr));
-    }
-    prepare(n);
-    a.wall_gap = gap;
-    a.valid = true;
-    f.approach = a;
+    f.reset(n, dim_);
+    const double gap = particle_forces(s, 0, n, f);
+    f.approach = rows_into(0, rows, f, nullptr);
+    f.approach.wall_gap = gap;
+    f.approach.valid = true;
     return;
   }
   // Each chunk of the particles (blocks()) is done apart: its forces
@@ -461,12 +424,22 @@ void Scene::compute(const State& s, const double* hist, Forces& f, double* hist_
   const std::vector<std::size_t>& cut = blocks(n, threads);
   const auto team = static_cast<std::size_t>(threads);
   const std::size_t chunks = chunk_cut_.size() - 1;
+  const int width = dim_ == 3 ? 6 : 3;
   spills_.resize(chunks);
   for (std::size_t c = 0; c < chunks; ++c) {
     spills_[c].chunk = c;
     spills_[c].to.resize(chunks);
   }
   thread_seconds_.assign(team, 0.0);
+  const auto n3 = static_cast<Eigen::Index>(dim_ == 3 ? n : 0);
+  f.fx.resize(static_cast<Eigen::Index>(n));
+  f.fy.resize(static_cast<Eigen::Index>(n));
+  f.torque.resize(static_cast<Eigen::Index>(n));
+  f.fz.resize(n3);
+  f.torque_x.resize(n3);
+  f.torque_y.resize(n3);
+  const std::array<double*, 6> out{f.fx.data(), f.fy.data(),       f.torque.data(),
+                                   f.fz.data(), f.torque_x.data(), f.torque_y.data()};
   // Chunk c of a run whose particles end at run_end.
   auto own = [&](std::size_t c, std::size_t run_end) {
     const std::size_t lo = chunk_cut_[c], hi = chunk_cut_[c + 1];
