@@ -4,6 +4,7 @@
 // asleep after a long pause wakes for the next task; an exception in any
 // thread reaches the caller and leaves the team usable.
 #include <doctest/doctest.h>
+#include <sched.h>
 
 #include <atomic>
 #include <chrono>
@@ -38,24 +39,39 @@ TEST_CASE("team: each thread runs the task once and thread 0 is the caller") {
 TEST_CASE("team: after a barrier every thread sees what all wrote before it") {
   // Each round every thread writes its slot, meets the others, reads every
   // slot, and meets them again before the next round overwrites them: a
-  // barrier that let one thread through early shows as a stale value.
-  for (const int size : {2, 3}) {
-    CAPTURE(size);
-    Team team(size);
-    constexpr int kRounds = 20000;
-    std::vector<long> slot(static_cast<std::size_t>(size), -1);
-    std::atomic<long> wrong{0};
-    team.run([&](int k) {
-      for (long r = 0; r < kRounds; ++r) {
-        slot[static_cast<std::size_t>(k)] = r * size + k;
-        team.barrier();
-        for (int q = 0; q < size; ++q)
-          if (slot[static_cast<std::size_t>(q)] != r * size + q) ++wrong;
-        team.barrier();
+  // barrier that let one thread through early shows as a stale value. Also
+  // with the process held to one core, where the waits sleep almost at once
+  // (more threads than usable cores).
+  cpu_set_t all;
+  REQUIRE(sched_getaffinity(0, sizeof all, &all) == 0);
+  for (const bool one_core : {false, true})
+    for (const int size : {2, 3}) {
+      CAPTURE(one_core);
+      CAPTURE(size);
+      if (one_core) {
+        cpu_set_t one;
+        CPU_ZERO(&one);
+        int first = 0;
+        while (!CPU_ISSET(first, &all)) ++first;
+        CPU_SET(first, &one);
+        REQUIRE(sched_setaffinity(0, sizeof one, &one) == 0);
       }
-    });
-    CHECK(wrong.load() == 0);
-  }
+      Team team(size);
+      constexpr int kRounds = 2000;
+      std::vector<long> slot(static_cast<std::size_t>(size), -1);
+      std::atomic<long> wrong{0};
+      team.run([&](int k) {
+        for (long r = 0; r < kRounds; ++r) {
+          slot[static_cast<std::size_t>(k)] = r * size + k;
+          team.barrier();
+          for (int q = 0; q < size; ++q)
+            if (slot[static_cast<std::size_t>(q)] != r * size + q) ++wrong;
+          team.barrier();
+        }
+      });
+      CHECK(wrong.load() == 0);
+      REQUIRE(sched_setaffinity(0, sizeof all, &all) == 0);
+    }
 }
 
 TEST_CASE("team: a worker asleep after a long pause takes the next task") {

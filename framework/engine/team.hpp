@@ -43,23 +43,35 @@ class Team {
     void (*call)(void*, int);
     void* fn;
   };
+  // A counter one thread raises and others wait on, on a cache line of its
+  // own: a wait spins (pause) and then sleeps on a futex, the raise wakes
+  // only when a waiter sleeps.
+  struct alignas(64) Signal {
+    std::atomic<std::uint32_t> value{0};
+    std::atomic<int> sleepers{0};
+    void raise(std::uint32_t v);
+    // Until pred(value); returns the value that satisfied it. Spins
+    // `pauses` pauses, and then for `spin` at least, before sleeping.
+    template <class Pred>
+    std::uint32_t wait_until(Pred&& pred, unsigned pauses, std::chrono::microseconds spin);
+  };
   struct alignas(64) Slot {
-    std::atomic<std::uint32_t> done{0};  // the last task finished
+    Signal done;  // the generation of the last task the thread finished
   };
   void run_task(Task task);
   void work(int k);
   void failed(std::exception_ptr e);
 
   int size_;
-  std::chrono::microseconds spin_;  // how long an idle worker spins
+  unsigned pauses_;                      // how long a wait spins at first
+  std::chrono::microseconds idle_spin_;  // and an idle worker's, after that
   // The task of generation go_ (its fields written before go_ is raised).
   Task task_{};
   bool stop_ = false;
   bool running_ = false;
-  alignas(64) std::atomic<std::uint32_t> go_{0};
-  alignas(64) std::atomic<int> sleepers_{0};
+  Signal go_;
   alignas(64) std::atomic<int> arrived_{0};
-  alignas(64) std::atomic<std::uint32_t> passed_{0};
+  Signal passed_;  // barriers passed
   std::unique_ptr<Slot[]> slots_;
   std::mutex error_mutex_;
   std::exception_ptr error_;
