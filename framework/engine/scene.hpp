@@ -80,15 +80,18 @@ class Scene {
   bool end_step_and_compute(Forces& f, std::vector<double>& hist_rate, double dt);
 
   // How the threads share n particles: threads_for(n) of them (OpenMP's
-  // thread count; one below 512 particles and inside a parallel region). The particles are cut into
-  // chunks of about equal pair-loop cost (kChunksPerThread per thread, from the contact list alone:
-  // update_row_cost); thread k takes a contiguous run of chunks, the particles [cut[k], cut[k + 1])
-  // of blocks(n, threads). The force loop sums each chunk's pairs apart and adds what they spill
-  // onto later chunks in chunk order, so the forces depend on the chunks alone, never on which
-  // thread took which: the runs follow the threads' measured speed (cores of unequal speed) and a
-  // run stays reproducible at a given thread count. The force loop, end_step and the integrators'
-  // per-particle passes all share the particles by blocks(), which keeps a particle's data with one
-  // core.
+  // thread count; one below 512 particles and inside a parallel region).
+  // The particles are cut into chunks of about equal pair-loop cost
+  // (kChunksPerThread per thread, from the contact list alone:
+  // update_row_cost); thread k takes a contiguous run of chunks, the
+  // particles [cut[k], cut[k + 1]) of blocks(n, threads). The force loop
+  // sums each chunk's pairs apart and adds what they spill onto later
+  // chunks in chunk order, so the forces depend on the chunks alone, never
+  // on which thread took which: the runs follow the threads' measured speed
+  // (cores of unequal speed) and a run stays reproducible at a given thread
+  // count. The force loop, end_step and the integrators' per-particle
+  // passes all share the particles by blocks(), which keeps a particle's
+  // data with one core.
   static constexpr std::size_t kChunksPerThread = 6;
   int threads_for(std::size_t n) const;
   const std::vector<std::size_t>& blocks(std::size_t n, int threads) const;

@@ -71,9 +71,10 @@ std::uint32_t Team::Signal::wait_until(Pred&& pred, unsigned pauses,
 
 Team::Team(int size)
     : size_(size < 1 ? 1 : size),
-      pauses_(size_ > usable_cores() ? kThrottledPauses : kPauses),
-      idle_spin_(size_ > usable_cores() ? std::chrono::microseconds(0) : idle_spin()),
-      slots_(new Slot[static_cast<std::size_t>(size_)]) {
+      throttled_(size_ > usable_cores()),
+      pauses_(throttled_ ? kThrottledPauses : kPauses),
+      idle_spin_(throttled_ ? std::chrono::microseconds(0) : idle_spin()),
+      done_(new Signal[static_cast<std::size_t>(size_)]) {
   workers_.reserve(static_cast<std::size_t>(size_ - 1));
   for (int k = 1; k < size_; ++k) workers_.emplace_back([this, k] { work(k); });
 }
@@ -102,8 +103,8 @@ void Team::run_task(Task task) {
     failed(std::current_exception());
   }
   for (int k = 1; k < size_; ++k)
-    slots_[static_cast<std::size_t>(k)].done.wait_until([g](std::uint32_t v) { return v == g; },
-                                                        pauses_, std::chrono::microseconds(0));
+    done_[static_cast<std::size_t>(k)].wait_until([g](std::uint32_t v) { return v == g; }, pauses_,
+                                                  std::chrono::microseconds(0));
   running_ = false;
   if (error_) std::rethrow_exception(error_);
 }
@@ -118,7 +119,7 @@ void Team::work(int k) {
     } catch (...) {
       failed(std::current_exception());
     }
-    slots_[static_cast<std::size_t>(k)].done.raise(seen);
+    done_[static_cast<std::size_t>(k)].raise(seen);
   }
 }
 

@@ -55,14 +55,12 @@ class Team {
     template <class Pred>
     std::uint32_t wait_until(Pred&& pred, unsigned pauses, std::chrono::microseconds spin);
   };
-  struct alignas(64) Slot {
-    Signal done;  // the generation of the last task the thread finished
-  };
   void run_task(Task task);
   void work(int k);
   void failed(std::exception_ptr e);
 
   int size_;
+  bool throttled_;                       // more threads than usable cores
   unsigned pauses_;                      // how long a wait spins at first
   std::chrono::microseconds idle_spin_;  // and an idle worker's, after that
   // The task of generation go_ (its fields written before go_ is raised).
@@ -72,7 +70,8 @@ class Team {
   Signal go_;
   alignas(64) std::atomic<int> arrived_{0};
   Signal passed_;  // barriers passed
-  std::unique_ptr<Slot[]> slots_;
+  // Per thread: the generation of the last task it finished.
+  std::unique_ptr<Signal[]> done_;
   std::mutex error_mutex_;
   std::exception_ptr error_;
   std::vector<std::thread> workers_;
