@@ -12,6 +12,7 @@
 #endif
 
 #include "framework/api/error.hpp"
+#include "framework/engine/pair_batch.hpp"
 
 namespace coagulum {
 
@@ -603,40 +604,87 @@ Approach Scene::pair_rows(const State& s, std::size_t begin, std::size_t end, co
       }
     }
   };
-  for (std::size_t i = begin; i < end; ++i) {
-    const std::uint32_t* row_end = nl.end(i);
-    for (const std::uint32_t* p = nl.begin(i); p != row_end; ++p) {
-      const std::size_t j = *p;
-      double dx, dy, dz = 0, r2;
-      if constexpr (D == 2) {
-        dx = x[j] - x[i];
-        dy = y[j] - y[i];
-        if (periodic) dx = Box2::nearest_image(dx, L, inv_L);
-        r2 = dx * dx + dy * dy;
-      } else {
-        const Box3::Vec d = box3.separation({x[i], y[i], z[i]}, {x[j], y[j], z[j]});
-        dx = d[0];
-        dy = d[1];
-        dz = d[2];
-        r2 = dx * dx + dy * dy + dz * dz;
+  // The separation of pair (i, j), as the batch's passes take it.
+  auto separation_of = [&](std::size_t i, std::size_t j, double& dx, double& dy, double& dz) {
+    if constexpr (D == 2) {
+      dx = x[j] - x[i];
+      dy = y[j] - y[i];
+      if (periodic) dx = Box2::nearest_image(dx, L, inv_L);
+      dz = 0;
+    } else {
+      const Box3::Vec d = box3.separation({x[i], y[i], z[i]}, {x[j], y[j], z[j]});
+      dx = d[0];
+      dy = d[1];
+      dz = d[2];
+    }
+  };
+  // The rows' entries go through in batches (pair_batch.hpp): their
+  // separations, then F/r times the separation where the table covers the
+  // pair, then the forces added here in entry order, each contact where it
+  // comes. Particle i's force is summed in registers in that same order: no
+  // other pair of its row writes to it (j > i), only a contact does, which
+  // takes it from f and puts it back.
+  const PairImages images = D == 3 ? PairImages::of(box3) : PairImages::of(box_);
+  const double s0 = table.segments > 0 ? table.seg[0].s0 : 0.0;
+  PairBatch b;
+  // Copies that no lambda above captures, so that the stores into the force
+  // arrays cannot be taken to change them: they stay in registers.
+  double* const Fx = fx;
+  double* const Fy = fy;
+  [[maybe_unused]] double* const Fz = fz;
+  const double R2_max = r2_max, R2_hx = r2_hx;
+  const std::size_t J_from = j_from;
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  std::size_t i = begin;
+  const std::uint32_t* p = nl.begin(begin);
+  const std::uint32_t* const last = nl.end(end - 1);
+  while (p != last) {
+    const std::uint32_t* const first = p;
+    b.m = 0;
+    while (b.m < PairBatch::kSize && p != last) {
+      while (p == nl.end(i)) ++i;
+      const std::uint32_t* const stop = std::min(nl.end(i), p + (PairBatch::kSize - b.m));
+      const double xi = x[i], yi = y[i], zi = D == 3 ? z[i] : 0.0;
+      for (; p != stop; ++p, ++b.m) {
+        b.i[b.m] = static_cast<std::uint32_t>(i);
+        b.j[b.m] = *p;
+        b.xi[b.m] = xi;
+        b.yi[b.m] = yi;
+        b.zi[b.m] = zi;
       }
-      if (r2 >= r2_max) continue;
-      if (r2 >= r2_hx) {  // not in contact: the normal force alone
-        near.r2_free = std::min(near.r2_free, r2);
-        const double G = table(r2);
-        fx[i] -= G * dx;
-        fy[i] -= G * dy;
-        if constexpr (D == 3) fz[i] -= G * dz;
-        if (j < j_from) [[likely]] {
-          fx[j] += G * dx;
-          fy[j] += G * dy;
-          if constexpr (D == 3) fz[j] += G * dz;
-        } else {
-          spill_to(j, G * dx, G * dy, 0, G * dz, 0, 0);
-        }
+    }
+    separations(b, x, y, z, images);
+    const bool scaled = scale_by_normal(b, table, R2_max);
+    for (std::size_t k = 0; k < b.m; ++k) {
+      const double r2 = b.r2[k];
+      const std::size_t ii = b.i[k], j = b.j[k];
+      if (!(r2 >= R2_hx)) [[unlikely]] {  // in contact: the batch holds the separation
+        double dx = b.dx[k], dy = b.dy[k], dz = b.dz[k];
+        if (scaled && r2 >= s0) separation_of(ii, j, dx, dy, dz);  // a table reaching below h_x
+        contact_pair(ii, j, first + k, dx, dy, dz, r2);
         continue;
       }
-      contact_pair(i, j, p, dx, dy, dz, r2);
+      // Not in contact: (F/r) d, zero beyond the range (adding it changes
+      // nothing), or the table's own evaluation where the batch has none.
+      double gx = b.dx[k], gy = b.dy[k], gz = b.dz[k];
+      if (!scaled || !(r2 >= s0)) [[unlikely]] {
+        if (r2 >= R2_max) continue;
+        const double G = table(r2);
+        gx = G * gx;
+        gy = G * gy;
+        gz = G * gz;
+      }
+      near.r2_free = std::min(near.r2_free, r2 < R2_max ? r2 : kInf);
+      Fx[ii] -= gx;
+      Fy[ii] -= gy;
+      if constexpr (D == 3) Fz[ii] -= gz;
+      if (j < J_from) [[likely]] {
+        Fx[j] += gx;
+        Fy[j] += gy;
+        if constexpr (D == 3) Fz[j] += gz;
+      } else if (r2 < R2_max) {
+        spill_to(j, gx, gy, 0, gz, 0, 0);
+      }
     }
   }
   near.r2_contact_min = touching.r2_contact_min;

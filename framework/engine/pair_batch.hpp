@@ -1,0 +1,83 @@
+#pragma once
+// The pair loop's arithmetic over a batch of neighbour-list entries
+// (Scene::pair_rows): the separations of the entries' pairs, then the normal
+// force over r of each and its product with the separation. Each entry is
+// independent of the others, so these two passes run four entries at a time
+// with AVX2 where the processor has it (decided once, at the first batch),
+// and one at a time otherwise. Both ways do the same IEEE operations in the
+// same order, entry by entry (no fused multiply-add, no reassociation), so
+// they give the same bits; the forces are then summed by the caller, one
+// entry after the other, in list order.
+#include <cstddef>
+#include <cstdint>
+
+#include "framework/api/box.hpp"
+#include "framework/engine/profile.hpp"
+
+namespace coagulum {
+
+struct PairBatch {
+  static constexpr std::size_t kSize = 256;
+  static constexpr std::size_t kPad = 4;  // room to round m up to a multiple of four
+  std::size_t m = 0;                      // entries in the batch
+  // The entry's pair (i < j) and i's position, filled by the caller.
+  alignas(32) std::uint32_t i[kSize + kPad];
+  alignas(32) std::uint32_t j[kSize + kPad];
+  alignas(32) double xi[kSize + kPad];
+  alignas(32) double yi[kSize + kPad];
+  alignas(32) double zi[kSize + kPad];
+  // separations() puts d = x_j - x_i (nearest image) and r2 = |d|^2 here;
+  // scale_by_normal() then replaces d by (F/r) d for the entries whose r2 the
+  // table covers (see there).
+  alignas(32) double dx[kSize + kPad];
+  alignas(32) double dy[kSize + kPad];
+  alignas(32) double dz[kSize + kPad];
+  alignas(32) double r2[kSize + kPad];
+  // Copies entry 0 into the padding after m, so that a pass four entries
+  // at a time reads only valid particles.
+  void pad();
+};
+
+// The images a separation is taken to, as Box<D>::separation takes them: the
+// sheared (Lees-Edwards) image along the gradient axis first, then each
+// periodic axis that is not the gradient.
+struct PairImages {
+  int dim = 3;
+  unsigned plain = 0;  // bit k: axis k is periodic and not the gradient
+  double L[3] = {0, 0, 0}, inv_L[3] = {0, 0, 0};
+  int gradient = -1, flow = -1;
+  double offset = 0;
+  template <int D>
+  static PairImages of(const Box<D>& box) {
+    PairImages im;
+    im.dim = D;
+    for (int k = 0; k < D; ++k) {
+      im.L[k] = box.period(k);
+      im.inv_L[k] = box.inverse_period(k);
+      if (box.periodic(k) && k != box.shear_gradient()) im.plain |= 1u << k;
+    }
+    im.gradient = box.shear_gradient();
+    im.flow = box.shear_flow();
+    im.offset = box.shear_offset();
+    return im;
+  }
+};
+
+// dx, dy, dz and r2 of entries [0, m) from the positions x, y, z (z unused
+// in 2D, where dz is 0 and r2 = dx^2 + dy^2).
+void separations(PairBatch& b, const double* x, const double* y, const double* z,
+                 const PairImages& im);
+// For the entries the table covers (table.seg[0].s0 <= r2 < r2_max), dx,
+// dy, dz times F/r as table(r2) gives it (0 beyond the table's end); 0 for
+// the entries at r2_max and beyond; the others (below the table: contacts,
+// and pairs that table(r2) would take to its analytic branch) keep their
+// separation. A table without segments, or with intervals per block that
+// are not a power of two, leaves every entry as it is and returns false.
+bool scale_by_normal(PairBatch& b, const NormalProfile::PairTable& table, double r2_max);
+
+// Whether the batches use AVX2 (the processor has it and it is not turned
+// off); set_pair_simd(false) turns it off, for a test that compares the two.
+bool pair_simd();
+void set_pair_simd(bool on);
+
+}  // namespace coagulum
