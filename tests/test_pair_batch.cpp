@@ -106,7 +106,7 @@ TEST_CASE("pair batch: separations four at a time and one at a time are Box::sep
   }
 }
 
-TEST_CASE("pair batch: the table's F/r times d, four at a time and one at a time") {
+TEST_CASE("pair batch: the table's F/r times d four at a time and one at a time") {
   SimdSwitch restore;
   // vdW and the double layer with different cutoffs: a table of two
   // segments; the separations from below the table to beyond the range.
@@ -168,7 +168,7 @@ TEST_CASE("pair batch: the table's F/r times d, four at a time and one at a time
   CHECK(second > 20);
 }
 
-TEST_CASE("pair batch: runs with and without AVX2 are bit-identical, 2D and 3D") {
+TEST_CASE("pair batch: runs with and without AVX2 are bit-identical in 2D and 3D") {
   SimdSwitch restore;
   // Sheared hard with a low barrier: contacts and their springs form
   // within the steps. 3D: a shear cell and a Lees-Edwards box.

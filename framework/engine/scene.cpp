@@ -620,10 +620,11 @@ Approach Scene::pair_rows(const State& s, std::size_t begin, std::size_t end, co
   };
   // The rows' entries go through in batches (pair_batch.hpp): their
   // separations, then F/r times the separation where the table covers the
-  // pair, then the forces added here in entry order, each contact where it
-  // comes. Particle i's force is summed in registers in that same order: no
-  // other pair of its row writes to it (j > i), only a contact does, which
-  // takes it from f and puts it back.
+  // pair, then the forces added here entry by entry in list order, each
+  // contact where it comes: every force receives its terms in the order of
+  // one loop over the pairs. A pair beyond the range adds a zero, which
+  // leaves every sum as it is (at most a force of -0 becomes +0), and needs
+  // no branch.
   const PairImages images = D == 3 ? PairImages::of(box3) : PairImages::of(box_);
   const double s0 = table.segments > 0 ? table.seg[0].s0 : 0.0;
   PairBatch b;
@@ -634,6 +635,11 @@ Approach Scene::pair_rows(const State& s, std::size_t begin, std::size_t end, co
   [[maybe_unused]] double* const Fz = fz;
   const double R2_max = r2_max, R2_hx = r2_hx;
   const std::size_t J_from = j_from;
+  // With many particles the forces of the pairs' second particles are
+  // fetched while the batch is filled, for the additions at its end: the
+  // force arrays no longer fit in the caches of one core. Below that it
+  // costs more than it saves (docs/performance.md, What made it fast).
+  const bool fetch_ahead = s.size() >= kFetchAheadFrom;
   constexpr double kInf = std::numeric_limits<double>::infinity();
   std::size_t i = begin;
   const std::uint32_t* p = nl.begin(begin);
@@ -648,6 +654,11 @@ Approach Scene::pair_rows(const State& s, std::size_t begin, std::size_t end, co
       for (; p != stop; ++p, ++b.m) {
         b.i[b.m] = static_cast<std::uint32_t>(i);
         b.j[b.m] = *p;
+        if (fetch_ahead) {
+          __builtin_prefetch(Fx + *p, 1);
+          __builtin_prefetch(Fy + *p, 1);
+          if constexpr (D == 3) __builtin_prefetch(Fz + *p, 1);
+        }
         b.xi[b.m] = xi;
         b.yi[b.m] = yi;
         b.zi[b.m] = zi;

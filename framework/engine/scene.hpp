@@ -216,9 +216,9 @@ class Scene {
     Approach near;
   };
   // The pairs of neighbour rows [begin, end) into f, in D dimensions (one
-  // template for both). In 2D the loop keeps the box's period along x and its
-  // inverse as locals and images dx alone (the one periodic axis of a 2D
-  // box, Box2::nearest_image); in 3D it takes the images of Box3::separation.
+  // template for both), in batches of list entries (pair_batch.hpp): the
+  // separations at the images of Box<D>::separation and the tabulated F/r,
+  // then the forces added entry by entry in list order.
   // The contact terms see Kinematics<D>: scalars along t and z in 2D,
   // vectors in the tangent plane and spins in 3D (MODEL.md §8).
   // With a spill (the threaded loop, blocks()) the forces on the particles
@@ -306,6 +306,8 @@ class Scene {
   // The neighbour-list skin in units of R_p: where it starts, its bounds.
   // And the evaluations a list should last (adapt_skin).
   static constexpr double kSkinStart = 0.05, kSkinMin = 0.02, kSkinMax = 0.5;
+  // From this many particles the pair loop prefetches the forces it adds to.
+  static constexpr std::size_t kFetchAheadFrom = 32768;
   static constexpr std::uint64_t kListEvaluations = 250;
   mutable NeighborList<2> neighbors_;
   mutable NeighborList<3> neighbors3_;
