@@ -142,13 +142,19 @@ TEST_CASE("pair batch: the table's F/r times d four at a time and one at a time"
   const double s0 = table.seg[0].s0;
   for (std::size_t k = 0; k < in.m; ++k) {
     const double r2 = in.r2[k];
-    // What the batch must hold: d as it was, (F/r) d from the table, or 0.
-    const double G = r2 < s0 ? 1.0 : r2 < r2_max ? table(r2) : 0.0;
+    // What the batch must hold: d as it was, (F/r) d from the table, or +0.
     (r2 < s0 ? below : r2 < r2_max ? covered : beyond) += 1;
+    auto plus_zero = [](double v) { return v == 0.0 && !std::signbit(v); };
     for (const PairBatch& o : out) {
-      const bool ok =
-          r2 < s0 ? (o.dx[k] == in.dx[k] && o.dy[k] == in.dy[k] && o.dz[k] == in.dz[k])
-                  : (o.dx[k] == G * in.dx[k] && o.dy[k] == G * in.dy[k] && o.dz[k] == G * in.dz[k]);
+      bool ok;
+      if (r2 < s0) {
+        ok = o.dx[k] == in.dx[k] && o.dy[k] == in.dy[k] && o.dz[k] == in.dz[k];
+      } else if (r2 < r2_max) {
+        const double G = table(r2);
+        ok = o.dx[k] == G * in.dx[k] && o.dy[k] == G * in.dy[k] && o.dz[k] == G * in.dz[k];
+      } else {
+        ok = plus_zero(o.dx[k]) && plus_zero(o.dy[k]) && plus_zero(o.dz[k]);
+      }
       if (!ok) ++wrong;
     }
   }

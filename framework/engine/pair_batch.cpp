@@ -1,7 +1,6 @@
 #include "framework/engine/pair_batch.hpp"
 
 #include <atomic>
-#include <bit>
 
 #if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
 #include <immintrin.h>
@@ -59,7 +58,11 @@ void scale_one(PairBatch& b, const NormalProfile::PairTable& table, double r2_ma
   const double s0 = table.seg[0].s0;
   for (std::size_t k = 0; k < b.m; ++k) {
     if (!(b.r2[k] >= s0)) continue;
-    const double G = b.r2[k] < r2_max ? table(b.r2[k]) : 0.0;
+    if (b.r2[k] >= r2_max) {
+      b.dx[k] = b.dy[k] = b.dz[k] = 0.0;
+      continue;
+    }
+    const double G = table(b.r2[k]);
     b.dx[k] = G * b.dx[k];
     b.dy[k] = G * b.dy[k];
     b.dz[k] = G * b.dz[k];
@@ -184,13 +187,15 @@ __attribute__((target("avx2"))) void scale_avx2(PairBatch& b, const NormalProfil
         _mm256_add_pd(_mm256_add_pd(_mm256_add_pd(_mm256_mul_pd(h00, F0), _mm256_mul_pd(h10, D0)),
                                     _mm256_mul_pd(h01, F1)),
                       _mm256_mul_pd(h11, D1));
-    G = _mm256_andnot_pd(_mm256_castsi256_pd(beyond), G);        // beyond the table: 0
-    G = _mm256_and_pd(_mm256_cmp_pd(r2, range, _CMP_LT_OQ), G);  // beyond r2_max: 0
-    // Only the lanes the table covers take the product.
+    G = _mm256_andnot_pd(_mm256_castsi256_pd(beyond), G);  // beyond the table: 0
+    // The lanes the table covers take (F/r) d, those at r2_max and beyond
+    // +0 (not 0 d, which an infinite d would make a NaN), the others keep d.
     const __m256d covered = _mm256_cmp_pd(r2, _mm256_set1_pd(seg[0].s0), _CMP_GE_OQ);
+    const __m256d out_of_range = _mm256_cmp_pd(r2, range, _CMP_GE_OQ);
     for (double* d : {b.dx + k, b.dy + k, b.dz + k}) {
       const __m256d v = _mm256_load_pd(d);
-      _mm256_store_pd(d, _mm256_blendv_pd(v, _mm256_mul_pd(G, v), covered));
+      const __m256d scaled = _mm256_blendv_pd(v, _mm256_mul_pd(G, v), covered);
+      _mm256_store_pd(d, _mm256_andnot_pd(out_of_range, scaled));
     }
   }
 }
@@ -212,6 +217,8 @@ void separations(PairBatch& b, const double* x, const double* y, const double* z
 
 bool scale_by_normal(PairBatch& b, const NormalProfile::PairTable& table, double r2_max) {
   if (table.segments == 0 || table.shift < 0) return false;
+  for (std::size_t s = 0; s < table.segments; ++s)
+    if (table.seg[s].blocks == 0) return false;  // no interval to read
 #ifdef COAGULUM_PAIR_AVX2
   if (pair_simd()) {
     scale_avx2(b, table, r2_max);

@@ -68,11 +68,12 @@ struct PairImages {
 void separations(PairBatch& b, const double* x, const double* y, const double* z,
                  const PairImages& im);
 // For the entries the table covers (table.seg[0].s0 <= r2 < r2_max), dx,
-// dy, dz times F/r as table(r2) gives it (0 beyond the table's end); 0 for
+// dy, dz times F/r as table(r2) gives it (0 beyond the table's end); +0 for
 // the entries at r2_max and beyond; the others (below the table: contacts,
 // and pairs that table(r2) would take to its analytic branch) keep their
-// separation. A table without segments, or with intervals per block that
-// are not a power of two, leaves every entry as it is and returns false.
+// separation. A table without segments, with a segment of no interval, or
+// with intervals per block that are not a power of two, leaves every entry
+// as it is and returns false.
 bool scale_by_normal(PairBatch& b, const NormalProfile::PairTable& table, double r2_max);
 
 // Whether the batches use AVX2 (the processor has it and it is not turned
