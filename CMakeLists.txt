@@ -31,6 +31,10 @@ if(COAGULUM_FUZZ)
   add_link_options(-fsanitize=address,undefined)
 endif()
 add_compile_options(-Wall -Wextra -Wpedantic -Wno-missing-field-initializers)
+# Arithmetic as written: no multiply and add fused into one rounding, even
+# where the target has FMA (-march=native, the pair loop's vector passes), so
+# that a result does not depend on the instructions a build may use.
+add_compile_options(-ffp-contract=off)
 
 find_package(Eigen3 3.4 REQUIRED CONFIG)
 find_package(yaml-cpp 0.7 REQUIRED CONFIG)
