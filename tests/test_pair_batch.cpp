@@ -136,7 +136,7 @@ TEST_CASE("pair batch: the table's F/r times d four at a time and one at a time"
   std::vector<PairBatch> out(2, in);
   for (int simd = 0; simd < 2; ++simd) {
     set_pair_simd(simd == 1);
-    REQUIRE(scale_by_normal(out[simd], table, r2_max));
+    REQUIRE(scale_by_normal(out[simd], table, table.seg[0].s0, r2_max));
   }
   int below = 0, covered = 0, beyond = 0, wrong = 0;
   const double s0 = table.seg[0].s0;

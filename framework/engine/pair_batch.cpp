@@ -12,7 +12,6 @@ namespace coagulum {
 void PairBatch::pad() {
   const std::size_t to = (m + 3) & ~std::size_t{3};
   for (std::size_t k = m; k < to; ++k) {
-    i[k] = i[0];
     j[k] = j[0];
     xi[k] = xi[0];
     yi[k] = yi[0];
@@ -54,10 +53,9 @@ void separations_one(PairBatch& b, const double* x, const double* y, const doubl
   }
 }
 
-void scale_one(PairBatch& b, const NormalProfile::PairTable& table, double r2_max) {
-  const double s0 = table.seg[0].s0;
+void scale_one(PairBatch& b, const NormalProfile::PairTable& table, double r2_lo, double r2_max) {
   for (std::size_t k = 0; k < b.m; ++k) {
-    if (!(b.r2[k] >= s0)) continue;
+    if (!(b.r2[k] >= r2_lo)) continue;
     if (b.r2[k] >= r2_max) {
       b.dx[k] = b.dy[k] = b.dz[k] = 0.0;
       continue;
@@ -117,7 +115,7 @@ __attribute__((target("avx2"))) void separations_avx2(PairBatch& b, const double
 }
 
 __attribute__((target("avx2"))) void scale_avx2(PairBatch& b, const NormalProfile::PairTable& table,
-                                                double r2_max) {
+                                                double r2_lo, double r2_max) {
   constexpr std::uint64_t kMantissa = 0x000FFFFFFFFFFFFFull, kOne = 0x3FF0000000000000ull;
   const __m256d one = _mm256_set1_pd(1.0), two = _mm256_set1_pd(2.0), three = _mm256_set1_pd(3.0),
                 minus_two = _mm256_set1_pd(-2.0);
@@ -128,7 +126,7 @@ __attribute__((target("avx2"))) void scale_avx2(PairBatch& b, const NormalProfil
   const int shift = table.shift;
   const __m128i up = _mm_cvtsi32_si128(shift), down = _mm_cvtsi32_si128(52 - shift);
   const auto* seg = table.seg;
-  const __m256d range = _mm256_set1_pd(r2_max);
+  const __m256d from = _mm256_set1_pd(r2_lo), range = _mm256_set1_pd(r2_max);
   for (std::size_t k = 0; k < b.m; k += 4) {
     const __m256d r2 = _mm256_load_pd(b.r2 + k);
     // The segment: the last whose start r2 reaches, as the table picks it.
@@ -188,9 +186,9 @@ __attribute__((target("avx2"))) void scale_avx2(PairBatch& b, const NormalProfil
                                     _mm256_mul_pd(h01, F1)),
                       _mm256_mul_pd(h11, D1));
     G = _mm256_andnot_pd(_mm256_castsi256_pd(beyond), G);  // beyond the table: 0
-    // The lanes the table covers take (F/r) d, those at r2_max and beyond
-    // +0 (not 0 d, which an infinite d would make a NaN), the others keep d.
-    const __m256d covered = _mm256_cmp_pd(r2, _mm256_set1_pd(seg[0].s0), _CMP_GE_OQ);
+    // The lanes from r2_lo take (F/r) d, those at r2_max and beyond +0 (not
+    // 0 d, which an infinite d would make a NaN), the others keep d.
+    const __m256d covered = _mm256_cmp_pd(r2, from, _CMP_GE_OQ);
     const __m256d out_of_range = _mm256_cmp_pd(r2, range, _CMP_GE_OQ);
     for (double* d : {b.dx + k, b.dy + k, b.dz + k}) {
       const __m256d v = _mm256_load_pd(d);
@@ -215,17 +213,18 @@ void separations(PairBatch& b, const double* x, const double* y, const double* z
   separations_one(b, x, y, z, im);
 }
 
-bool scale_by_normal(PairBatch& b, const NormalProfile::PairTable& table, double r2_max) {
-  if (table.segments == 0 || table.shift < 0) return false;
+bool scale_by_normal(PairBatch& b, const NormalProfile::PairTable& table, double r2_lo,
+                     double r2_max) {
+  if (table.segments == 0 || table.shift < 0 || !(table.seg[0].s0 <= r2_lo)) return false;
   for (std::size_t s = 0; s < table.segments; ++s)
     if (table.seg[s].blocks == 0) return false;  // no interval to read
 #ifdef COAGULUM_PAIR_AVX2
   if (pair_simd()) {
-    scale_avx2(b, table, r2_max);
+    scale_avx2(b, table, r2_lo, r2_max);
     return true;
   }
 #endif
-  scale_one(b, table, r2_max);
+  scale_one(b, table, r2_lo, r2_max);
   return true;
 }
 

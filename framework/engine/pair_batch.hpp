@@ -67,14 +67,14 @@ struct PairImages {
 // in 2D, where dz is 0 and r2 = dx^2 + dy^2).
 void separations(PairBatch& b, const double* x, const double* y, const double* z,
                  const PairImages& im);
-// For the entries the table covers (table.seg[0].s0 <= r2 < r2_max), dx,
-// dy, dz times F/r as table(r2) gives it (0 beyond the table's end); +0 for
-// the entries at r2_max and beyond; the others (below the table: contacts,
-// and pairs that table(r2) would take to its analytic branch) keep their
-// separation. A table without segments, with a segment of no interval, or
-// with intervals per block that are not a power of two, leaves every entry
-// as it is and returns false.
-bool scale_by_normal(PairBatch& b, const NormalProfile::PairTable& table, double r2_max);
+// For the entries with r2_lo <= r2 < r2_max, dx, dy, dz times F/r as
+// table(r2) gives it (0 beyond the table's end); +0 for the entries at r2_max
+// and beyond; the others (below r2_lo: the contacts) keep their separation.
+// Returns false, leaving every entry as it is, when the table does not cover
+// r2_lo (it starts above it, or has no segments), has a segment of no
+// interval, or intervals per block that are not a power of two.
+bool scale_by_normal(PairBatch& b, const NormalProfile::PairTable& table, double r2_lo,
+                     double r2_max);
 
 // Whether the batches use AVX2 (the processor has it and it is not turned
 // off); set_pair_simd(false) turns it off, for a test that compares the two.

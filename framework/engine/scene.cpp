@@ -505,8 +505,7 @@ Approach Scene::pair_rows(const State& s, std::size_t begin, std::size_t end, co
   // Locals, not members: the stores to the force arrays could otherwise be
   // taken to change them, and every pair would reload them.
   const NormalProfile::PairTable table = profile_->pair_table();
-  const double r2_max = r2_max_, r2_hx = r2_hx_, L = box_.period(0), inv_L = box_.inverse_period(0);
-  const bool periodic = box_.periodic(0);
+  const double r2_max = r2_max_, r2_hx = r2_hx_;
   const double* x = s.x.data();
   const double* y = s.y.data();
   [[maybe_unused]] const double* z = D == 3 ? s.z.data() : nullptr;
@@ -604,20 +603,6 @@ Approach Scene::pair_rows(const State& s, std::size_t begin, std::size_t end, co
       }
     }
   };
-  // The separation of pair (i, j), as the batch's passes take it.
-  auto separation_of = [&](std::size_t i, std::size_t j, double& dx, double& dy, double& dz) {
-    if constexpr (D == 2) {
-      dx = x[j] - x[i];
-      dy = y[j] - y[i];
-      if (periodic) dx = Box2::nearest_image(dx, L, inv_L);
-      dz = 0;
-    } else {
-      const Box3::Vec d = box3.separation({x[i], y[i], z[i]}, {x[j], y[j], z[j]});
-      dx = d[0];
-      dy = d[1];
-      dz = d[2];
-    }
-  };
   // The rows' entries go through in batches (pair_batch.hpp): their
   // separations, then F/r times the separation where the table covers the
   // pair, then the forces added here entry by entry in list order, each
@@ -626,14 +611,12 @@ Approach Scene::pair_rows(const State& s, std::size_t begin, std::size_t end, co
   // leaves every sum as it is (at most a force of -0 becomes +0), and needs
   // no branch.
   const PairImages images = D == 3 ? PairImages::of(box3) : PairImages::of(box_);
-  const double s0 = table.segments > 0 ? table.seg[0].s0 : 0.0;
   PairBatch b;
   // Copies that no lambda above captures, so that the stores into the force
   // arrays cannot be taken to change them: they stay in registers.
   double* const Fx = fx;
   double* const Fy = fy;
   [[maybe_unused]] double* const Fz = fz;
-  const double R2_max = r2_max, R2_hx = r2_hx;
   const std::size_t J_from = j_from;
   // With many particles the forces of the pairs' second particles are
   // fetched while the batch is filled, for the additions at its end: the
@@ -665,27 +648,25 @@ Approach Scene::pair_rows(const State& s, std::size_t begin, std::size_t end, co
       }
     }
     separations(b, x, y, z, images);
-    const bool scaled = scale_by_normal(b, table, R2_max);
+    const bool scaled = scale_by_normal(b, table, r2_hx, r2_max);
     for (std::size_t k = 0; k < b.m; ++k) {
       const double r2 = b.r2[k];
       const std::size_t ii = b.i[k], j = b.j[k];
-      if (!(r2 >= R2_hx)) [[unlikely]] {  // in contact: the batch holds the separation
-        double dx = b.dx[k], dy = b.dy[k], dz = b.dz[k];
-        if (scaled && r2 >= s0) separation_of(ii, j, dx, dy, dz);  // a table reaching below h_x
-        contact_pair(ii, j, first + k, dx, dy, dz, r2);
+      if (!(r2 >= r2_hx)) [[unlikely]] {  // in contact: the batch holds the separation
+        contact_pair(ii, j, first + k, b.dx[k], b.dy[k], b.dz[k], r2);
         continue;
       }
       // Not in contact: (F/r) d, zero beyond the range (adding it changes
       // nothing), or the table's own evaluation where the batch has none.
       double gx = b.dx[k], gy = b.dy[k], gz = b.dz[k];
-      if (!scaled || !(r2 >= s0)) [[unlikely]] {
-        if (r2 >= R2_max) continue;
+      if (!scaled) [[unlikely]] {
+        if (r2 >= r2_max) continue;
         const double G = table(r2);
         gx = G * gx;
         gy = G * gy;
         gz = G * gz;
       }
-      near.r2_free = std::min(near.r2_free, r2 < R2_max ? r2 : kInf);
+      near.r2_free = std::min(near.r2_free, r2 < r2_max ? r2 : kInf);
       Fx[ii] -= gx;
       Fy[ii] -= gy;
       if constexpr (D == 3) Fz[ii] -= gz;
@@ -693,7 +674,7 @@ Approach Scene::pair_rows(const State& s, std::size_t begin, std::size_t end, co
         Fx[j] += gx;
         Fy[j] += gy;
         if constexpr (D == 3) Fz[j] += gz;
-      } else if (r2 < R2_max) {
+      } else if (r2 < r2_max) {
         spill_to(j, gx, gy, 0, gz, 0, 0);
       }
     }
