@@ -10,6 +10,7 @@
 #include <array>
 #include <cerrno>
 #include <cmath>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <stdexcept>
@@ -186,6 +187,14 @@ T read_attr_scalar(hid_t obj, const char* name, hid_t mem_type) {
   return v;
 }
 
+// The most a string dataset of ours may take in memory: a damaged file can
+// give a string any length, and the library would allocate it.
+constexpr std::size_t kMaxStringBytes = std::size_t{64} << 20;
+void* capped_alloc(std::size_t size, void*) {
+  return size <= kMaxStringBytes ? std::malloc(size) : nullptr;
+}
+void capped_free(void* p, void*) { std::free(p); }
+
 // Strings, variable or fixed length, scalar or one-dimensional.
 std::vector<std::string> read_strings(hid_t obj, hid_t type, hid_t space, bool attribute,
                                       const std::string& what) {
@@ -195,15 +204,25 @@ std::vector<std::string> read_strings(hid_t obj, hid_t type, hid_t space, bool a
   if (H5Tis_variable_str(type) > 0) {
     Id mt = vlen_string_type();
     std::vector<char*> p(static_cast<std::size_t>(n), nullptr);
-    check_ok(attribute ? H5Aread(obj, mt, p.data())
-                       : H5Dread(obj, mt, H5S_ALL, H5S_ALL, H5P_DEFAULT, p.data()),
-             what);
+    // A dataset's strings come through an allocator that refuses more than
+    // kMaxStringBytes each (the read then fails); an attribute's cannot.
+    Id dxpl = make(H5Pcreate(H5P_DATASET_XFER), what);
+    check_ok(H5Pset_vlen_mem_manager(dxpl, capped_alloc, nullptr, capped_free, nullptr), what);
+    const herr_t read =
+        attribute ? H5Aread(obj, mt, p.data()) : H5Dread(obj, mt, H5S_ALL, H5S_ALL, dxpl, p.data());
     for (char* s : p) {
-      out.emplace_back(s ? s : "");
-      H5free_memory(s);
+      if (read >= 0) out.emplace_back(s ? s : "");
+      if (attribute)
+        H5free_memory(s);
+      else
+        std::free(s);
     }
+    check_ok(read, what);
   } else {
     const std::size_t len = H5Tget_size(type);
+    if (len == 0 || len > kMaxStringBytes / static_cast<std::size_t>(std::max<hssize_t>(n, 1)))
+      throw H5Failure(fmt::format("{}: strings of {} bytes each, {} of them: not a file of ours",
+                                  what, len, n));
     Id mt = make(H5Tcopy(H5T_C_S1), what);
     check_ok(H5Tset_size(mt, len), what);
     std::vector<char> buf(len * static_cast<std::size_t>(n));
