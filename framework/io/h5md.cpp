@@ -10,7 +10,6 @@
 #include <array>
 #include <cerrno>
 #include <cmath>
-#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <stdexcept>
@@ -187,13 +186,9 @@ T read_attr_scalar(hid_t obj, const char* name, hid_t mem_type) {
   return v;
 }
 
-// The most a string dataset of ours may take in memory: a damaged file can
-// give a string any length, and the library would allocate it.
+// The most a fixed-length string dataset of ours may take in memory: a
+// damaged file can give it any size.
 constexpr std::size_t kMaxStringBytes = std::size_t{64} << 20;
-void* capped_alloc(std::size_t size, void*) {
-  return size <= kMaxStringBytes ? std::malloc(size) : nullptr;
-}
-void capped_free(void* p, void*) { std::free(p); }
 
 // Strings, variable or fixed length, scalar or one-dimensional.
 std::vector<std::string> read_strings(hid_t obj, hid_t type, hid_t space, bool attribute,
@@ -204,20 +199,13 @@ std::vector<std::string> read_strings(hid_t obj, hid_t type, hid_t space, bool a
   if (H5Tis_variable_str(type) > 0) {
     Id mt = vlen_string_type();
     std::vector<char*> p(static_cast<std::size_t>(n), nullptr);
-    // A dataset's strings come through an allocator that refuses more than
-    // kMaxStringBytes each (the read then fails); an attribute's cannot.
-    Id dxpl = make(H5Pcreate(H5P_DATASET_XFER), what);
-    check_ok(H5Pset_vlen_mem_manager(dxpl, capped_alloc, nullptr, capped_free, nullptr), what);
-    const herr_t read =
-        attribute ? H5Aread(obj, mt, p.data()) : H5Dread(obj, mt, H5S_ALL, H5S_ALL, dxpl, p.data());
+    check_ok(attribute ? H5Aread(obj, mt, p.data())
+                       : H5Dread(obj, mt, H5S_ALL, H5S_ALL, H5P_DEFAULT, p.data()),
+             what);
     for (char* s : p) {
-      if (read >= 0) out.emplace_back(s ? s : "");
-      if (attribute)
-        H5free_memory(s);
-      else
-        std::free(s);
+      out.emplace_back(s ? s : "");
+      H5free_memory(s);
     }
-    check_ok(read, what);
   } else {
     const std::size_t len = H5Tget_size(type);
     if (len == 0 || len > kMaxStringBytes / static_cast<std::size_t>(std::max<hssize_t>(n, 1)))
