@@ -30,14 +30,15 @@ class Sliding final : public ContactTermFor<Sliding> {
   template <int D>
   void history_rate_d(const ContactGeom& g, const ContactConstants& c, const Kinematics<D>& k,
                       const double* xi, double* rate) const {
-    const TVec<D> grow = evaluate(g, c, k, xi).slipping ? TVec<D>{} : k.vs;
-    if constexpr (D == 2) {
-      store(rate, grow);
-    } else {
-      TVec<D> v;
-      load(xi, v);
-      store(rate, grow + turning(k, v));
-    }
+    rate_of(evaluate(g, c, k, xi), k, xi, rate);
+  }
+  // Both from one evaluation.
+  template <int D>
+  void add_with_rate_d(const ContactGeom& g, const ContactConstants& c, const Kinematics<D>& k,
+                       const double* xi, ContactForce<D>& out, double* rate) const {
+    const Eval<D> e = evaluate(g, c, k, xi);
+    out.Ft += e.F;
+    rate_of(e, k, xi, rate);
   }
   // Carry the spring into the tangent plane; then truncate it so that the
   // trial force sits on the Coulomb limit.
@@ -71,6 +72,17 @@ class Sliding final : public ContactTermFor<Sliding> {
     e.slipping = norm(e.trial) > e.F_crit;
     e.F = e.slipping ? scaled_to(e.trial, e.F_crit) : e.trial;
     return e;
+  }
+  template <int D>
+  static void rate_of(const Eval<D>& e, const Kinematics<D>& k, const double* xi, double* rate) {
+    const TVec<D> grow = e.slipping ? TVec<D>{} : k.vs;
+    if constexpr (D == 2) {
+      store(rate, grow);
+    } else {
+      TVec<D> v;
+      load(xi, v);
+      store(rate, grow + turning(k, v));
+    }
   }
   double mu_f_, alpha_t_;
 };

@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 
 #include <cmath>
+#include <cstdint>
 #include <random>
 #include <string>
 #include <vector>
@@ -30,10 +31,13 @@ struct SimdSwitch {
 // Exact equality, a NaN equal to a NaN.
 bool same(double a, double b) { return a == b || (std::isnan(a) && std::isnan(b)); }
 
-// A batch of m random pairs of n random points in [0, L)^D (y in [0, H)).
+// A batch of m random pairs of n random points in [0, L)^D (y in [0, H)),
+// its particle numbers followed by three of particle 0 (as a neighbour
+// list ends).
 template <int D>
 struct Points {
   std::vector<double> x, y, z;
+  std::vector<std::uint32_t> i, j;
   PairBatch batch;
 };
 template <int D>
@@ -47,15 +51,15 @@ Points<D> random_points(std::size_t n, std::size_t m, double L, double H, unsign
     p.z.push_back(D == 3 ? ux(rng) : 0.0);
   }
   std::uniform_int_distribution<std::uint32_t> pick(0, static_cast<std::uint32_t>(n - 1));
-  p.batch.m = m;
   for (std::size_t k = 0; k < m; ++k) {
-    const std::uint32_t i = pick(rng), j = pick(rng);
-    p.batch.i[k] = i;
-    p.batch.j[k] = j;
-    p.batch.xi[k] = p.x[i];
-    p.batch.yi[k] = p.y[i];
-    p.batch.zi[k] = p.z[i];
+    p.i.push_back(pick(rng));
+    p.j.push_back(pick(rng));
   }
+  p.i.insert(p.i.end(), 3, 0);
+  p.j.insert(p.j.end(), 3, 0);
+  p.batch.m = m;
+  p.batch.i = p.i.data();
+  p.batch.j = p.j.data();
   return p;
 }
 

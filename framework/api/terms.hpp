@@ -208,6 +208,21 @@ class ContactTerm {
                             const double* /*history*/, double* /*rate*/) const {}
   virtual void project_history(const ContactGeom&, const ContactConstants&, const Kinematics<3>&,
                                double* /*history*/) const {}
+  // add and history_rate at once, as the pair loop calls them (a term
+  // whose two share their work overrides it; the numbers are those of the
+  // two calls).
+  virtual void add_with_rate(const ContactGeom& g, const ContactConstants& c,
+                             const Kinematics<2>& k, const double* history, ContactForce<2>& out,
+                             double* rate) const {
+    add(g, c, k, history, out);
+    history_rate(g, c, k, history, rate);
+  }
+  virtual void add_with_rate(const ContactGeom& g, const ContactConstants& c,
+                             const Kinematics<3>& k, const double* history, ContactForce<3>& out,
+                             double* rate) const {
+    add(g, c, k, history, out);
+    history_rate(g, c, k, history, rate);
+  }
   // The square of the fastest angular frequency (s^-2) this term's spring
   // gives a pair in contact at g, for particles of mass m and moment of
   // inertia I with the contact at `lever` from their centres: the step
@@ -224,8 +239,8 @@ class ContactTerm {
 // A contact term written once for both dimensions: Impl defines
 //   template <int D> void add_d(g, c, const Kinematics<D>&, history, ContactForce<D>&) const
 // and, when it keeps history, history_rate_d<D>, project_history_d<D> and
-// history_size(dim). A term with a form in one dimension only overrides
-// dimensions().
+// history_size(dim); add_with_rate_d<D> where add and history_rate share
+// work. A term with a form in one dimension only overrides dimensions().
 template <class Impl>
 class ContactTermFor : public ContactTerm {
  public:
@@ -254,6 +269,14 @@ class ContactTermFor : public ContactTerm {
                        double* h) const override {
     self().template project_history_d<3>(g, c, k, h);
   }
+  void add_with_rate(const ContactGeom& g, const ContactConstants& c, const Kinematics<2>& k,
+                     const double* h, ContactForce<2>& out, double* rate) const override {
+    both<2>(g, c, k, h, out, rate);
+  }
+  void add_with_rate(const ContactGeom& g, const ContactConstants& c, const Kinematics<3>& k,
+                     const double* h, ContactForce<3>& out, double* rate) const override {
+    both<3>(g, c, k, h, out, rate);
+  }
   // Defaults for a term without history.
   template <int D>
   void history_rate_d(const ContactGeom&, const ContactConstants&, const Kinematics<D>&,
@@ -264,6 +287,16 @@ class ContactTermFor : public ContactTerm {
 
  private:
   const Impl& self() const { return static_cast<const Impl&>(*this); }
+  template <int D>
+  void both(const ContactGeom& g, const ContactConstants& c, const Kinematics<D>& k,
+            const double* h, ContactForce<D>& out, double* rate) const {
+    if constexpr (requires { self().template add_with_rate_d<D>(g, c, k, h, out, rate); }) {
+      self().template add_with_rate_d<D>(g, c, k, h, out, rate);
+    } else {
+      self().template add_d<D>(g, c, k, h, out);
+      self().template history_rate_d<D>(g, c, k, h, rate);
+    }
+  }
 };
 
 // A particle-wall term (hydration_wall): energy and force against the

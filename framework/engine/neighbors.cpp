@@ -83,8 +83,8 @@ void NeighborList<D>::build(double t, const Points& p, std::size_t n) {
   for (int k = 0; k < D; ++k) p0_[k].assign(p[k], p[k] + n);
   start_.assign(n + 1, 0);
   list_.clear();
+  row_.clear();
   near_.clear();
-  near_row_.clear();
   if (n == 0) return;
   const double r_list = r_cut_ + skin_, r2 = r_list * r_list;
 
@@ -122,12 +122,14 @@ void NeighborList<D>::build(double t, const Points& p, std::size_t n) {
     for (const std::uint32_t j : row) {
       if (dist2(i, j) < r_near_ * r_near_) {
         near_.push_back(static_cast<std::uint32_t>(list_.size()));
-        near_row_.push_back(static_cast<std::uint32_t>(i));
       }
       list_.push_back(j);
+      row_.push_back(static_cast<std::uint32_t>(i));
     }
     start_[i + 1] = list_.size();
   }
+  list_.insert(list_.end(), kTail, 0);
+  row_.insert(row_.end(), kTail, 0);
 }
 
 template class NeighborList<2>;

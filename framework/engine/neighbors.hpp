@@ -89,19 +89,25 @@ class NeighborList {
   std::size_t rows() const { return start_.empty() ? 0 : start_.size() - 1; }
   const std::uint32_t* begin(std::size_t i) const { return list_.data() + start_[i]; }
   const std::uint32_t* end(std::size_t i) const { return list_.data() + start_[i + 1]; }
-  std::size_t pairs() const { return list_.size(); }
-  // The near entries: positions in the list (ascending) and their rows.
+  std::size_t pairs() const { return start_.empty() ? 0 : start_.back(); }
+  // Each entry's row (its pair's first particle), entry by entry: a loop over
+  // the entries in order then needs no test for where a row ends. After the
+  // last entry, both the entries and their rows hold kTail entries more of
+  // particle 0, which a loop four entries at a time may read.
+  static constexpr std::size_t kTail = 3;
+  const std::uint32_t* rows_of_entries() const { return row_.data(); }
+  // The near entries: positions in the list (ascending; their rows are
+  // rows_of_entries() there).
   const std::vector<std::uint32_t>& near() const { return near_; }
-  const std::vector<std::uint32_t>& near_rows() const { return near_row_; }
   std::uint64_t builds() const { return builds_; }
 
  private:
   double r_cut_ = 0, skin_ = 0, G_ = 0, t0_ = 0, r_near_ = 0, u0_ = 0;
   Box<D> box_;
-  std::vector<std::uint32_t> near_, near_row_;
+  std::vector<std::uint32_t> near_;
   std::array<std::vector<double>, D> p0_;  // positions at the build
   std::vector<std::size_t> start_;
-  std::vector<std::uint32_t> list_;
+  std::vector<std::uint32_t> list_, row_;
   std::uint64_t builds_ = 0;
 };
 

@@ -9,16 +9,6 @@
 
 namespace coagulum {
 
-void PairBatch::pad() {
-  const std::size_t to = (m + 3) & ~std::size_t{3};
-  for (std::size_t k = m; k < to; ++k) {
-    j[k] = j[0];
-    xi[k] = xi[0];
-    yi[k] = yi[0];
-    zi[k] = zi[0];
-  }
-}
-
 namespace {
 
 std::atomic<bool> simd_off{false};
@@ -37,8 +27,8 @@ bool has_avx2() {
 void separations_one(PairBatch& b, const double* x, const double* y, const double* z,
                      const PairImages& im) {
   for (std::size_t k = 0; k < b.m; ++k) {
-    const std::size_t j = b.j[k];
-    double d[3] = {x[j] - b.xi[k], y[j] - b.yi[k], im.dim == 3 ? z[j] - b.zi[k] : 0.0};
+    const std::size_t i = b.i[k], j = b.j[k];
+    double d[3] = {x[j] - x[i], y[j] - y[i], im.dim == 3 ? z[j] - z[i] : 0.0};
     if (im.gradient >= 0) {
       const double n = Box<3>::periods(d[im.gradient], im.inv_L[im.gradient]);
       d[im.gradient] -= im.L[im.gradient] * n;
@@ -76,6 +66,11 @@ __attribute__((target("avx2"))) inline __m256d periods4(__m256d d, __m256d inv_L
   return _mm256_sub_pd(_mm256_add_pd(_mm256_mul_pd(d, inv_L), round), round);
 }
 
+// a[q[0]], ..., a[q[3]].
+__attribute__((target("avx2"))) inline __m256d at(const double* a, const std::uint32_t* q) {
+  return _mm256_set_pd(a[q[3]], a[q[2]], a[q[1]], a[q[0]]);
+}
+
 __attribute__((target("avx2"))) void separations_avx2(PairBatch& b, const double* x,
                                                       const double* y, const double* z,
                                                       const PairImages& im) {
@@ -87,15 +82,12 @@ __attribute__((target("avx2"))) void separations_avx2(PairBatch& b, const double
   }
   const __m256d offset = _mm256_set1_pd(im.offset);
   for (std::size_t k = 0; k < b.m; k += 4) {
+    const std::uint32_t* I = b.i + k;
     const std::uint32_t* J = b.j + k;
     __m256d d[3];
-    d[0] =
-        _mm256_sub_pd(_mm256_set_pd(x[J[3]], x[J[2]], x[J[1]], x[J[0]]), _mm256_load_pd(b.xi + k));
-    d[1] =
-        _mm256_sub_pd(_mm256_set_pd(y[J[3]], y[J[2]], y[J[1]], y[J[0]]), _mm256_load_pd(b.yi + k));
-    d[2] = three ? _mm256_sub_pd(_mm256_set_pd(z[J[3]], z[J[2]], z[J[1]], z[J[0]]),
-                                 _mm256_load_pd(b.zi + k))
-                 : _mm256_setzero_pd();
+    d[0] = _mm256_sub_pd(at(x, J), at(x, I));
+    d[1] = _mm256_sub_pd(at(y, J), at(y, I));
+    d[2] = three ? _mm256_sub_pd(at(z, J), at(z, I)) : _mm256_setzero_pd();
     if (im.gradient >= 0) {
       const int g = im.gradient, f = im.flow;
       const __m256d n = periods4(d[g], inv_L[g]);
@@ -205,7 +197,6 @@ void separations(PairBatch& b, const double* x, const double* y, const double* z
                  const PairImages& im) {
 #ifdef COAGULUM_PAIR_AVX2
   if (pair_simd()) {
-    b.pad();
     separations_avx2(b, x, y, z, im);
     return;
   }

@@ -18,24 +18,20 @@ namespace coagulum {
 
 struct PairBatch {
   static constexpr std::size_t kSize = 256;
-  static constexpr std::size_t kPad = 4;  // room to round m up to a multiple of four
-  std::size_t m = 0;                      // entries in the batch
-  // The entry's pair (i < j) and i's position, filled by the caller.
-  alignas(32) std::uint32_t i[kSize + kPad];
-  alignas(32) std::uint32_t j[kSize + kPad];
-  alignas(32) double xi[kSize + kPad];
-  alignas(32) double yi[kSize + kPad];
-  alignas(32) double zi[kSize + kPad];
+  std::size_t m = 0;  // entries in the batch
+  // The entries' pairs (i < j), set by the caller to its own arrays: entry
+  // k's particles are i[k] and j[k]. Four at a time the passes read up to
+  // the next multiple of four, so those must be particles too (whose
+  // results are not used).
+  const std::uint32_t* i = nullptr;
+  const std::uint32_t* j = nullptr;
   // separations() puts d = x_j - x_i (nearest image) and r2 = |d|^2 here;
   // scale_by_normal() then replaces d by (F/r) d for the entries whose r2 the
   // table covers (see there).
-  alignas(32) double dx[kSize + kPad];
-  alignas(32) double dy[kSize + kPad];
-  alignas(32) double dz[kSize + kPad];
-  alignas(32) double r2[kSize + kPad];
-  // Copies entry 0 into the padding after m, so that a pass four entries
-  // at a time reads only valid particles.
-  void pad();
+  alignas(32) double dx[kSize];
+  alignas(32) double dy[kSize];
+  alignas(32) double dz[kSize];
+  alignas(32) double r2[kSize];
 };
 
 // The images a separation is taken to, as Box<D>::separation takes them: the

@@ -256,9 +256,13 @@ void Scene::for_each_pair(const State& s, double range, Visit&& visit) const {
 namespace {
 // Relative motion at the contact point. The contact point divides the centre
 // line in the ratio of the radii, so each lever arm is r/2 for equal particles:
-// rigid rotation of a pair then gives exactly zero slip.
-PairKinematics kinematics(const State& s, std::size_t i, std::size_t j, double nx, double ny,
-                          double lever, double R_star) {
+// rigid rotation of a pair then gives exactly zero slip. Both forms are
+// inlined into their callers (end_step's carry-over and the pair loop's
+// contact branch): out of line, their results went through memory, and
+// scene D ran 6 % slower (docs/performance.md, What made it fast).
+[[gnu::always_inline]] inline PairKinematics kinematics(const State& s, std::size_t i,
+                                                        std::size_t j, double nx, double ny,
+                                                        double lever, double R_star) {
   const double tx = -ny, ty = nx;
   const double rvx = s.vx[i] - s.vx[j], rvy = s.vy[i] - s.vy[j];
   PairKinematics k;
@@ -273,8 +277,9 @@ Vec3 spin(const State& s, std::size_t i) { return {s.omega_x[i], s.omega_y[i], s
 // With Lees-Edwards images, j's image `m` periods down the gradient axis
 // moves at v_j - m G L_y along the flow: image_dv = m G L_y is added to the
 // flow component of v_i - v_j.
-Kinematics<3> kinematics3(const State& s, std::size_t i, std::size_t j, const Vec3& n, double lever,
-                          double R_star, double image_dv) {
+[[gnu::always_inline]] inline Kinematics<3> kinematics3(const State& s, std::size_t i,
+                                                        std::size_t j, const Vec3& n, double lever,
+                                                        double R_star, double image_dv) {
   const Vec3 rv{s.vx[i] - s.vx[j] + image_dv, s.vy[i] - s.vy[j], s.vz[i] - s.vz[j]};
   const Vec3 wi = spin(s, i), wj = spin(s, j);
   Kinematics<3> k;
@@ -291,17 +296,56 @@ Kinematics<3> kinematics3(const State& s, std::size_t i, std::size_t j, const Ve
 
 double Scene::particle_forces(const State& s, std::size_t begin, std::size_t end, Forces& f) const {
   for (const ParticleTerm* t : force_particle_terms_) t->add_block(s, begin, end, *domain_, f);
-  double gap = std::numeric_limits<double>::infinity();
-  for (const auto& term : wall_terms_) {
-    const double range = term->range();
-    for (const Wall& w : walls_)
-      for (std::size_t i = begin; i < end; ++i) {
-        const double H = w.side * (s.y[i] - w.y) - medium_.R_p;
-        gap = std::min(gap, H);
-        if (H < range) f.fy[i] += w.side * term->force(H);
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  if (wall_terms_.empty() || walls_.empty()) return kInf;
+  // Face by face (each term, each of its walls: the order of a particle's
+  // forces), in blocks of particles: the gaps with four running minima (the
+  // smallest is the same in any order) and the particles within the term's
+  // range noted, then the term's force on those alone. The loop over the
+  // many particles out of range then holds no call.
+  const double* y = s.y.data();
+  double* fy = f.fy.data();
+  const double R_p = medium_.R_p;
+  constexpr std::size_t kBlock = 256;
+  std::uint32_t hit[kBlock];
+  double g0 = kInf, g1 = kInf, g2 = kInf, g3 = kInf;
+  for (std::size_t lo = begin; lo < end; lo += kBlock) {
+    const std::size_t hi = std::min(end, lo + kBlock);
+    for (const auto& term : wall_terms_) {
+      const double range = term->range();
+      for (const Wall& w : walls_) {
+        const double side = w.side, wy = w.y;
+        auto gap = [&](std::size_t i) { return side * (y[i] - wy) - R_p; };
+        std::size_t hits = 0;
+        auto note = [&](std::size_t i, double H) {
+          hit[hits] = static_cast<std::uint32_t>(i - lo);
+          hits += H < range;
+        };
+        std::size_t i = lo;
+        for (; i + 4 <= hi; i += 4) {
+          const double H0 = gap(i), H1 = gap(i + 1), H2 = gap(i + 2), H3 = gap(i + 3);
+          g0 = std::min(g0, H0);
+          g1 = std::min(g1, H1);
+          g2 = std::min(g2, H2);
+          g3 = std::min(g3, H3);
+          note(i, H0);
+          note(i + 1, H1);
+          note(i + 2, H2);
+          note(i + 3, H3);
+        }
+        for (; i < hi; ++i) {
+          const double H = gap(i);
+          g0 = std::min(g0, H);
+          note(i, H);
+        }
+        for (std::size_t q = 0; q < hits; ++q) {
+          const std::size_t k = lo + hit[q];
+          fy[k] += side * term->force(gap(k));
+        }
       }
+    }
   }
-  return gap;
+  return std::min(std::min(g0, g1), std::min(g2, g3));
 }
 
 int Scene::threads_for(std::size_t n) const {
@@ -559,8 +603,10 @@ Approach Scene::pair_rows(const State& s, std::size_t begin, std::size_t end, co
     ContactForce<D> pf;
     for (std::size_t t = 0; t < contact_terms_.size(); ++t) {
       const int off = history_offsets_[t];
-      contact_terms_[t]->add(g, *cc, k, hp + off, pf);
-      if (rp) contact_terms_[t]->history_rate(g, *cc, k, hp + off, rp + off);
+      if (rp)
+        contact_terms_[t]->add_with_rate(g, *cc, k, hp + off, pf, rp + off);
+      else
+        contact_terms_[t]->add(g, *cc, k, hp + off, pf);
     }
     const double Fn = g.F_ne + pf.Fn;
     if constexpr (D == 2) {
@@ -624,29 +670,25 @@ Approach Scene::pair_rows(const State& s, std::size_t begin, std::size_t end, co
   // costs more than it saves (docs/performance.md, What made it fast).
   const bool fetch_ahead = s.size() >= kFetchAheadFrom;
   constexpr double kInf = std::numeric_limits<double>::infinity();
-  std::size_t i = begin;
+  // The entries of rows [begin, end) in batches that point into the list
+  // and its rows of entries: no test for where a row ends (which a branch
+  // predictor cannot know, and whose load misses the caches with many
+  // particles), no copy.
   const std::uint32_t* p = nl.begin(begin);
   const std::uint32_t* const last = nl.end(end - 1);
+  const std::uint32_t* const row_of = nl.rows_of_entries();
   while (p != last) {
     const std::uint32_t* const first = p;
-    b.m = 0;
-    while (b.m < PairBatch::kSize && p != last) {
-      while (p == nl.end(i)) ++i;
-      const std::uint32_t* const stop = std::min(nl.end(i), p + (PairBatch::kSize - b.m));
-      const double xi = x[i], yi = y[i], zi = D == 3 ? z[i] : 0.0;
-      for (; p != stop; ++p, ++b.m) {
-        b.i[b.m] = static_cast<std::uint32_t>(i);
-        b.j[b.m] = *p;
-        if (fetch_ahead) {
-          __builtin_prefetch(Fx + *p, 1);
-          __builtin_prefetch(Fy + *p, 1);
-          if constexpr (D == 3) __builtin_prefetch(Fz + *p, 1);
-        }
-        b.xi[b.m] = xi;
-        b.yi[b.m] = yi;
-        b.zi[b.m] = zi;
+    b.m = std::min<std::size_t>(PairBatch::kSize, static_cast<std::size_t>(last - p));
+    b.i = row_of + (p - base);
+    b.j = p;
+    if (fetch_ahead)
+      for (std::size_t k = 0; k < b.m; ++k) {
+        __builtin_prefetch(Fx + p[k], 1);
+        __builtin_prefetch(Fy + p[k], 1);
+        if constexpr (D == 3) __builtin_prefetch(Fz + p[k], 1);
       }
-    }
+    p += b.m;
     separations(b, x, y, z, images);
     const bool scaled = scale_by_normal(b, table, r2_hx, r2_max);
     for (std::size_t k = 0; k < b.m; ++k) {
@@ -735,7 +777,7 @@ bool Scene::end_step_d() {
   const ContactConstants& cc = cm->constants();
   const std::uint32_t* base = nl.begin(0);
   const std::vector<std::uint32_t>& near = nl.near();
-  const std::vector<std::uint32_t>& near_rows = nl.near_rows();
+  const std::uint32_t* const row_of = nl.rows_of_entries();
   const std::size_t n_near = near.size();
   // Three passes over the near entries (those that can be in contact), each
   // thread over the entries of the rows of its block of particles (blocks(),
@@ -760,7 +802,7 @@ bool Scene::end_step_d() {
   auto mark = [&](std::size_t lo, std::size_t hi) {
     std::size_t c = 0;
     for (std::size_t e = lo; e < hi; ++e) {
-      const std::size_t i = near_rows[e], j = base[near[e]];
+      const std::size_t i = row_of[near[e]], j = base[near[e]];
       double r2;  // the pair loop's test
       if constexpr (D == 2) {
         r2 = distance2(state, i, j);
@@ -783,7 +825,7 @@ bool Scene::end_step_d() {
         slot = -1;
         continue;
       }
-      const std::size_t i = near_rows[e], j = base[near[e]];
+      const std::size_t i = row_of[near[e]], j = base[near[e]];
       Contact c{static_cast<std::uint32_t>(i), static_cast<std::uint32_t>(j), k * H};
       double* hp0 = hist.data() + c.offset;
       if (slot >= 0) {
@@ -860,7 +902,9 @@ bool Scene::end_step_d() {
       // The entries of this thread's rows.
       auto entry = [&](std::size_t b) {
         return static_cast<std::size_t>(
-            std::lower_bound(near_rows.begin(), near_rows.end(), cut[b]) - near_rows.begin());
+            std::partition_point(near.begin(), near.end(),
+                                 [&](std::uint32_t q) { return row_of[q] < cut[b]; }) -
+            near.begin());
       };
       const std::size_t lo = me == 0 ? 0 : entry(me), hi = me + 1 == size ? n_near : entry(me + 1);
       counts[me + 1] = mark(lo, hi);
