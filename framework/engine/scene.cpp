@@ -566,6 +566,10 @@ Approach Scene::pair_rows(const State& s, std::size_t begin, std::size_t end, co
         chunk_cut_.begin() - 1);
     spill->to[u].push_back({static_cast<std::uint32_t>(j), {a0, a1, a2, a3, a4, a5}});
   };
+  const Kinematics<D>* const kin_now =
+      kinematics_current_ && &s == &state && kin_cache<D>().size() == contact_at_.size()
+          ? kin_cache<D>().data()
+          : nullptr;
   // The closest approaches met (Approach), in locals for the same reason:
   // those of the pairs not in contact, and those of the contacts.
   Approach near, touching;
@@ -576,21 +580,44 @@ Approach Scene::pair_rows(const State& s, std::size_t begin, std::size_t end, co
                           double dy, double dz, double r2) __attribute__((noinline)) {
     touching.r2_contact_min = std::min(touching.r2_contact_min, r2);
     touching.r2_contact_max = std::max(touching.r2_contact_max, r2);
-    const double r = std::sqrt(r2);
-    const double h = r - R2_;
-    const double inv_r = 1.0 / r;
-    const double nx = dx * inv_r, ny = dy * inv_r;
-    // The geometry end_step computed for this pair at this very state, or anew.
+    // The distance, normal and geometry end_step computed for this pair
+    // where its separation is the one end_step found (the same numbers as
+    // computed here), or anew; the geometry alone also where only the
+    // distance is that of end_step (a pair turning about its centre).
     const std::int32_t slot = pair_slot_[static_cast<std::size_t>(p - base)];
-    const bool cached = slot >= 0 && static_cast<std::size_t>(slot) < geom_cache_.size() &&
-                        geom_cache_[static_cast<std::size_t>(slot)].h == h;
-    const ContactGeom g = cached ? geom_cache_[static_cast<std::size_t>(slot)] : cm_->geometry(h);
+    const bool known = slot >= 0 && static_cast<std::size_t>(slot) < contact_at_.size();
+    const ContactAt* at = known ? &contact_at_[static_cast<std::size_t>(slot)] : nullptr;
+    const bool cached = known && at->d[0] == dx && at->d[1] == dy && at->d[2] == dz;
+    double r, nx, ny, nz;
+    ContactGeom g;
+    if (cached) {
+      r = at->r;
+      nx = at->n[0];
+      ny = at->n[1];
+      nz = at->n[2];
+      g = geom_cache_[static_cast<std::size_t>(slot)];
+    } else {
+      r = std::sqrt(r2);
+      const double inv_r = 1.0 / r;
+      nx = dx * inv_r;
+      ny = dy * inv_r;
+      nz = dz * inv_r;
+      const double h = r - R2_;
+      g = known && geom_cache_[static_cast<std::size_t>(slot)].h == h
+              ? geom_cache_[static_cast<std::size_t>(slot)]
+              : cm_->geometry(h);
+    }
     const double lever = 0.5 * r;
+    // end_step's kinematics of this pair where they are of this very state
+    // (the first evaluation after it); the same numbers as computed here.
     Kinematics<D> k;
-    if constexpr (D == 2)
+    if (cached && kin_now) {
+      k = kin_now[slot];
+    } else if constexpr (D == 2) {
       k = kinematics(s, i, j, nx, ny, lever, cc->R_star);
-    else
-      k = kinematics3(s, i, j, {nx, ny, dz * inv_r}, lever, cc->R_star, image_dv(box3, y[i], y[j]));
+    } else {
+      k = kinematics3(s, i, j, {nx, ny, nz}, lever, cc->R_star, image_dv(box3, y[i], y[j]));
+    }
     const double* hp = zeros;
     double* rp = nullptr;
     if (history_size_ > 0) {
@@ -756,13 +783,14 @@ bool Scene::end_step_and_compute(Forces& f, std::vector<double>& hist_rate, doub
   hist_rate.resize(history.size());
   // end_step checks the list only when there are contacts to keep.
   neighbors_checked_ = profile_->contact() != nullptr;
+  kinematics_current_ = neighbors_checked_;
   try {
     compute(state, history.data(), f, hist_rate.data());
   } catch (...) {
-    neighbors_checked_ = false;
+    neighbors_checked_ = kinematics_current_ = false;
     throw;
   }
-  neighbors_checked_ = false;
+  neighbors_checked_ = kinematics_current_ = false;
   return changed;
 }
 
@@ -788,6 +816,7 @@ bool Scene::end_step_d() {
   // contacts come out in entry order at any thread count, exactly as one
   // thread makes them. Scratch storage is kept between steps.
   in_contact_.resize(n_near);
+  near_sep_.resize(n_near);
   const int threads = threads_for(state.size());
   std::vector<std::size_t>& counts = end_step_counts_;
   counts.assign(static_cast<std::size_t>(threads) + 1, 0);
@@ -803,22 +832,32 @@ bool Scene::end_step_d() {
     std::size_t c = 0;
     for (std::size_t e = lo; e < hi; ++e) {
       const std::size_t i = row_of[near[e]], j = base[near[e]];
-      double r2;  // the pair loop's test
+      NearSeparation& q = near_sep_[e];  // the pair loop's separation and test
       if constexpr (D == 2) {
-        r2 = distance2(state, i, j);
+        separation(state, i, j, q.d[0], q.d[1]);
+        q.d[2] = 0;
+        q.r2 = q.d[0] * q.d[0] + q.d[1] * q.d[1];
       } else {
         const Box3::Vec d = b3.separation({state.x[i], state.y[i], state.z[i]},
                                           {state.x[j], state.y[j], state.z[j]});
-        r2 = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
+        q.d[0] = d[0];
+        q.d[1] = d[1];
+        q.d[2] = d[2];
+        q.r2 = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
       }
-      const bool in = r2 < r2_hx_;
+      const bool in = q.r2 < r2_hx_;
       in_contact_[e] = in;
       c += in;
     }
     return c;
   };
+  // Contacts [k, ...) from the near entries [lo, hi): in two loops, so that
+  // the first (the carry-over, each contact's distance and geometry: a
+  // chain of a root, a division and the geometry's own) holds little else,
+  // and the chains of successive contacts overlap.
   auto fill = [&](std::size_t lo, std::size_t hi, std::size_t k) {
     int changed = 0;
+    const std::size_t k0 = k;
     for (std::size_t e = lo; e < hi; ++e) {
       std::int32_t& slot = pair_slot_[near[e]];
       if (!in_contact_[e]) {
@@ -842,46 +881,54 @@ bool Scene::end_step_d() {
         changed = kJump | kNew;
       }
       if (H > 0) {
-        double r;
-        Kinematics<D> kin;
-        if constexpr (D == 2) {
-          double dx, dy;
-          separation(state, i, j, dx, dy);
-          r = std::sqrt(dx * dx + dy * dy);
-          kin = kinematics(state, i, j, dx / r, dy / r, 0.5 * r, cc.R_star);
-        } else {
-          const Box3::Vec d = b3.separation({state.x[i], state.y[i], state.z[i]},
-                                            {state.x[j], state.y[j], state.z[j]});
-          r = std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
-          kin = kinematics3(state, i, j, {d[0] / r, d[1] / r, d[2] / r}, 0.5 * r, cc.R_star,
-                            image_dv(b3, state.y[i], state.y[j]));
-        }
-        const ContactGeom g = cm->geometry(r - R2);
-        geom_cache_[k] = g;  // the pair loop at this state reuses it
-        for (std::size_t t = 0; t < contact_terms_.size(); ++t) {
-          double* hp = hp0 + history_offsets_[t];
-          const int m = contact_terms_[t]->history_size(D);
-          std::array<double, kMaxHistory> before;
-          std::copy(hp, hp + m, before.begin());
-          contact_terms_[t]->project_history(g, cc, kin, hp);
-          if constexpr (D == 2) {
-            if (!std::equal(hp, hp + m, before.begin())) changed |= kJump;
-          } else {
-            // The carry into the tangent plane corrects the integrated
-            // turning by rounding and the integrator's error: a change only
-            // beyond 1e-6 of the spring (a cap, a release) is a discontinuity.
-            double scale = 0, jump = 0;
-            for (int q = 0; q < m; ++q) {
-              scale = std::max(scale, std::fabs(before[q]));
-              jump = std::max(jump, std::fabs(hp[q] - before[q]));
-            }
-            if (jump > 1e-6 * scale) changed |= kJump;
-          }
-        }
+        // The distance and normal as the pair loop takes them (d times
+        // 1/r), so that the pair loop at this state can reuse them.
+        const NearSeparation& q = near_sep_[e];
+        ContactAt& at = contact_at_[k];
+        for (int a = 0; a < 3; ++a) at.d[a] = q.d[a];
+        at.r = std::sqrt(q.r2);
+        const double inv_r = 1.0 / at.r;
+        for (int a = 0; a < 3; ++a) at.n[a] = q.d[a] * inv_r;
+        geom_cache_[k] = cm->geometry(at.r - R2);
       }
       now[k] = c;
       slot = static_cast<std::int32_t>(k);
       ++k;
+    }
+    if (H == 0) return changed;
+    // The kinematics (kept for the pair loop at this state) and the
+    // projection of the springs.
+    for (std::size_t q = k0; q < k; ++q) {
+      const std::size_t i = now[q].i, j = now[q].j;
+      const ContactAt& at = contact_at_[q];
+      Kinematics<D>& kin = kin_cache<D>()[q];
+      if constexpr (D == 2)
+        kin = kinematics(state, i, j, at.n[0], at.n[1], 0.5 * at.r, cc.R_star);
+      else
+        kin = kinematics3(state, i, j, {at.n[0], at.n[1], at.n[2]}, 0.5 * at.r, cc.R_star,
+                          image_dv(b3, state.y[i], state.y[j]));
+      const ContactGeom& g = geom_cache_[q];
+      double* hp0 = hist.data() + now[q].offset;
+      for (std::size_t t = 0; t < contact_terms_.size(); ++t) {
+        double* hp = hp0 + history_offsets_[t];
+        const int m = contact_terms_[t]->history_size(D);
+        std::array<double, kMaxHistory> before;
+        std::copy(hp, hp + m, before.begin());
+        contact_terms_[t]->project_history(g, cc, kin, hp);
+        if constexpr (D == 2) {
+          if (!std::equal(hp, hp + m, before.begin())) changed |= kJump;
+        } else {
+          // The carry into the tangent plane corrects the integrated
+          // turning by rounding and the integrator's error: a change only
+          // beyond 1e-6 of the spring (a cap, a release) is a discontinuity.
+          double scale = 0, jump = 0;
+          for (int w = 0; w < m; ++w) {
+            scale = std::max(scale, std::fabs(before[w]));
+            jump = std::max(jump, std::fabs(hp[w] - before[w]));
+          }
+          if (jump > 1e-6 * scale) changed |= kJump;
+        }
+      }
     }
     return changed;
   };
@@ -890,6 +937,8 @@ bool Scene::end_step_d() {
     now.resize(total);
     hist.resize(total * H);
     geom_cache_.resize(H > 0 ? total : 0);
+    kin_cache<D>().resize(H > 0 ? total : 0);
+    contact_at_.resize(H > 0 ? total : 0);
     any_changed = fill(0, n_near, 0);
   } else {
     const std::vector<std::size_t>& cut = blocks(state.size(), threads);
@@ -914,6 +963,8 @@ bool Scene::end_step_d() {
         now.resize(counts[size]);
         hist.resize(counts[size] * H);
         geom_cache_.resize(H > 0 ? counts[size] : 0);
+        kin_cache<D>().resize(H > 0 ? counts[size] : 0);
+        contact_at_.resize(H > 0 ? counts[size] : 0);
       }
       t.barrier();
       changed_by[me] = fill(lo, hi, counts[me]);
@@ -961,6 +1012,9 @@ void Scene::restore_contacts(std::vector<Contact> contacts, std::vector<double> 
   history = std::move(hist);
   slots_build_ = ~std::uint64_t{0};  // remap on the next evaluation
   geom_cache_.clear();
+  contact_at_.clear();
+  kin2_cache_.clear();
+  kin3_cache_.clear();
   update_row_cost();
 }
 
