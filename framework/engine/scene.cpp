@@ -896,8 +896,10 @@ bool Scene::end_step_d() {
       ++k;
     }
     if (H == 0) return changed;
-    // The kinematics (kept for the pair loop at this state) and the
-    // projection of the springs.
+    // The kinematics (kept for the pair loop at this state), then the
+    // projection of the springs term by term, each over every contact: the
+    // contacts' chains of roots and divisions overlap (a term changes its
+    // own history alone, so the order of the terms is free).
     for (std::size_t q = k0; q < k; ++q) {
       const std::size_t i = now[q].i, j = now[q].j;
       const ContactAt& at = contact_at_[q];
@@ -907,14 +909,17 @@ bool Scene::end_step_d() {
       else
         kin = kinematics3(state, i, j, {at.n[0], at.n[1], at.n[2]}, 0.5 * at.r, cc.R_star,
                           image_dv(b3, state.y[i], state.y[j]));
-      const ContactGeom& g = geom_cache_[q];
-      double* hp0 = hist.data() + now[q].offset;
-      for (std::size_t t = 0; t < contact_terms_.size(); ++t) {
-        double* hp = hp0 + history_offsets_[t];
-        const int m = contact_terms_[t]->history_size(D);
+    }
+    const Kinematics<D>* kin = kin_cache<D>().data();
+    for (std::size_t t = 0; t < contact_terms_.size(); ++t) {
+      const ContactTerm& term = *contact_terms_[t];
+      const int m = term.history_size(D);
+      if (m == 0) continue;  // nothing to project
+      for (std::size_t q = k0; q < k; ++q) {
+        double* hp = hist.data() + now[q].offset + history_offsets_[t];
         std::array<double, kMaxHistory> before;
         std::copy(hp, hp + m, before.begin());
-        contact_terms_[t]->project_history(g, cc, kin, hp);
+        term.project_history(geom_cache_[q], cc, kin[q], hp);
         if constexpr (D == 2) {
           if (!std::equal(hp, hp + m, before.begin())) changed |= kJump;
         } else {
