@@ -1,7 +1,8 @@
 // The pair loop's batches (framework/engine/pair_batch.hpp): the separations
-// and the tabulated F/r, four entries at a time with AVX2 and one at a time,
-// against Box::separation and NormalProfile::PairTable themselves, bit for
-// bit; and whole runs, 2D and 3D, with and without AVX2, bit for bit.
+// and the tabulated F/r, eight entries at a time with AVX-512F, four with
+// AVX2 and one at a time, against Box::separation and
+// NormalProfile::PairTable themselves, bit for bit; and whole runs, 2D and
+// 3D, each way, bit for bit.
 #include <doctest/doctest.h>
 #include <fmt/format.h>
 
@@ -23,10 +24,23 @@ using namespace coagulum;
 
 namespace {
 
-// Restores the AVX2 switch on leaving a test.
+// Restores the widest batches on leaving a test.
 struct SimdSwitch {
-  ~SimdSwitch() { set_pair_simd(true); }
+  ~SimdSwitch() { set_pair_lanes(8); }
 };
+// The ways compared: one, four (AVX2) and eight (AVX-512F) entries at a
+// time, each where the processor has it (otherwise the next narrower).
+constexpr int kWays = 3;
+void use_way(int way) { set_pair_lanes(way == 0 ? 1 : way == 1 ? 4 : 8); }
+std::string ways_here() {
+  std::string s = "one at a time";
+  for (int way = 1; way < kWays; ++way) {
+    use_way(way);
+    s += pair_lanes() == 8 ? ", eight at a time" : pair_lanes() == 4 ? ", four at a time" : "";
+  }
+  set_pair_lanes(8);
+  return s;
+}
 
 // Exact equality, a NaN equal to a NaN.
 bool same(double a, double b) { return a == b || (std::isnan(a) && std::isnan(b)); }
@@ -55,8 +69,8 @@ Points<D> random_points(std::size_t n, std::size_t m, double L, double H, unsign
     p.i.push_back(pick(rng));
     p.j.push_back(pick(rng));
   }
-  p.i.insert(p.i.end(), 3, 0);
-  p.j.insert(p.j.end(), 3, 0);
+  p.i.insert(p.i.end(), PairBatch::kLanes - 1, 0);
+  p.j.insert(p.j.end(), PairBatch::kLanes - 1, 0);
   p.batch.m = m;
   p.batch.i = p.i.data();
   p.batch.j = p.j.data();
@@ -67,14 +81,14 @@ Points<D> random_points(std::size_t n, std::size_t m, double L, double H, unsign
 template <int D>
 void check_separations(const Box<D>& box, double L, double H, unsigned seed) {
   SimdSwitch restore;
-  // m = 253: a batch that does not end on a multiple of four.
+  // m = 253: a batch that does not end on a multiple of four or eight.
   Points<D> p = random_points<D>(500, 253, L, H, seed);
   const PairImages im = PairImages::of(box);
-  std::vector<PairBatch> out(2);
-  for (int simd = 0; simd < 2; ++simd) {
-    set_pair_simd(simd == 1);
-    out[simd] = p.batch;
-    separations(out[simd], p.x.data(), p.y.data(), p.z.data(), im);
+  std::vector<PairBatch> out(kWays);
+  for (int way = 0; way < kWays; ++way) {
+    use_way(way);
+    out[way] = p.batch;
+    separations(out[way], p.x.data(), p.y.data(), p.z.data(), im);
   }
   int wrong = 0;
   for (std::size_t k = 0; k < p.batch.m; ++k) {
@@ -94,8 +108,9 @@ void check_separations(const Box<D>& box, double L, double H, unsigned seed) {
 
 }  // namespace
 
-TEST_CASE("pair batch: separations four at a time and one at a time are Box::separation's") {
-  MESSAGE(std::string(pair_simd() ? "AVX2 in use" : "no AVX2 here: both ways are one at a time"));
+TEST_CASE("pair batch: separations eight - four and one at a time are Box::separation's") {
+  const std::string ways = "ways here: " + ways_here();
+  MESSAGE(ways);
   const double L = 2e-6, H = 1e-6;
   SUBCASE("2D: periodic in x, walls in y") {
     check_separations<2>(Box2().with_period(0, L).with_walls(1, 0, H), L, H, 1);
@@ -110,7 +125,7 @@ TEST_CASE("pair batch: separations four at a time and one at a time are Box::sep
   }
 }
 
-TEST_CASE("pair batch: the table's F/r times d four at a time and one at a time") {
+TEST_CASE("pair batch: the table's F/r times d eight - four and one at a time") {
   SimdSwitch restore;
   // vdW and the double layer with different cutoffs: a table of two
   // segments; the separations from below the table to beyond the range.
@@ -137,10 +152,10 @@ TEST_CASE("pair batch: the table's F/r times d four at a time and one at a time"
     in.dz[k] = v[2] * r / n;
     in.r2[k] = in.dx[k] * in.dx[k] + in.dy[k] * in.dy[k] + in.dz[k] * in.dz[k];
   }
-  std::vector<PairBatch> out(2, in);
-  for (int simd = 0; simd < 2; ++simd) {
-    set_pair_simd(simd == 1);
-    REQUIRE(scale_by_normal(out[simd], table, table.seg[0].s0, r2_max));
+  std::vector<PairBatch> out(kWays, in);
+  for (int way = 0; way < kWays; ++way) {
+    use_way(way);
+    REQUIRE(scale_by_normal(out[way], table, table.seg[0].s0, r2_max));
   }
   int below = 0, covered = 0, beyond = 0, wrong = 0;
   const double s0 = table.seg[0].s0;
@@ -178,7 +193,7 @@ TEST_CASE("pair batch: the table's F/r times d four at a time and one at a time"
   CHECK(second > 20);
 }
 
-TEST_CASE("pair batch: runs with and without AVX2 are bit-identical in 2D and 3D") {
+TEST_CASE("pair batch: runs eight - four and one at a time are bit-identical in 2D and 3D") {
   SimdSwitch restore;
   // Sheared hard with a low barrier: contacts and their springs form
   // within the steps. 3D: a shear cell and a Lees-Edwards box.
@@ -211,33 +226,36 @@ run:      { t_end: 1e-8, sample_dt: 1e-9 }
       text.insert(text.find(after) + after.size(), "  twisting:           { mu_f: 0.3 }\n");
     }
     const Scenario sc = parse_scenario(text, "<batch>");
-    std::vector<State> end(2);
-    std::vector<std::vector<double>> history(2);
+    std::vector<State> end(kWays);
+    std::vector<std::vector<double>> history(kWays);
     std::size_t most_contacts = 0;
-    for (int simd = 0; simd < 2; ++simd) {
-      set_pair_simd(simd == 1);
+    for (int way = 0; way < kWays; ++way) {
+      use_way(way);
       auto scene = Scene::build(compose(sc));
       auto in = Registry::global().make<Integrator>(sc.integrator_kind, sc.integrator, sc.medium);
       for (int k = 1; k <= 150; ++k) {
         in->advance_to(*scene, k * 1e-10);
         most_contacts = std::max(most_contacts, scene->contacts().size());
       }
-      end[simd] = scene->state;
-      history[simd] = scene->history;
+      end[way] = scene->state;
+      history[way] = scene->history;
     }
     CHECK(most_contacts > 0);
-    const State &a = end[0], &b = end[1];
-    CHECK((a.x == b.x).all());
-    CHECK((a.y == b.y).all());
-    CHECK((a.vx == b.vx).all());
-    CHECK((a.vy == b.vy).all());
-    CHECK((a.omega == b.omega).all());
-    if (a.three_d()) {
-      CHECK((a.z == b.z).all());
-      CHECK((a.vz == b.vz).all());
-      CHECK((a.omega_x == b.omega_x).all());
-      CHECK((a.omega_y == b.omega_y).all());
+    for (int way = 1; way < kWays; ++way) {
+      CAPTURE(way);
+      const State &a = end[0], &b = end[way];
+      CHECK((a.x == b.x).all());
+      CHECK((a.y == b.y).all());
+      CHECK((a.vx == b.vx).all());
+      CHECK((a.vy == b.vy).all());
+      CHECK((a.omega == b.omega).all());
+      if (a.three_d()) {
+        CHECK((a.z == b.z).all());
+        CHECK((a.vz == b.vz).all());
+        CHECK((a.omega_x == b.omega_x).all());
+        CHECK((a.omega_y == b.omega_y).all());
+      }
+      CHECK(history[0] == history[way]);
     }
-    CHECK(history[0] == history[1]);
   }
 }

@@ -93,8 +93,8 @@ class NeighborList {
   // Each entry's row (its pair's first particle), entry by entry: a loop over
   // the entries in order then needs no test for where a row ends. After the
   // last entry, both the entries and their rows hold kTail entries more of
-  // particle 0, which a loop four entries at a time may read.
-  static constexpr std::size_t kTail = 3;
+  // particle 0, which a loop eight entries at a time may read.
+  static constexpr std::size_t kTail = 7;
   const std::uint32_t* rows_of_entries() const { return row_.data(); }
   // The near entries: positions in the list (ascending; their rows are
   // rows_of_entries() there).

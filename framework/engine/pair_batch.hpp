@@ -2,12 +2,12 @@
 // The pair loop's arithmetic over a batch of neighbour-list entries
 // (Scene::pair_rows): the separations of the entries' pairs, then the normal
 // force over r of each and its product with the separation. Each entry is
-// independent of the others, so these two passes run four entries at a time
-// with AVX2 where the processor has it (decided once, at the first batch),
-// and one at a time otherwise. Both ways do the same IEEE operations in the
-// same order, entry by entry (no fused multiply-add, no reassociation), so
-// they give the same bits; the forces are then summed by the caller, one
-// entry after the other, in list order.
+// independent of the others, so these two passes run eight entries at a
+// time with AVX-512F or four with AVX2 where the processor has it (decided
+// once, at the first batch), and one at a time otherwise. Every way does the
+// same IEEE operations in the same order, entry by entry (no fused
+// multiply-add, no reassociation), so they give the same bits; the forces
+// are then summed by the caller, one entry after the other, in list order.
 #include <cstddef>
 #include <cstdint>
 
@@ -20,9 +20,10 @@ struct PairBatch {
   static constexpr std::size_t kSize = 256;
   std::size_t m = 0;  // entries in the batch
   // The entries' pairs (i < j), set by the caller to its own arrays: entry
-  // k's particles are i[k] and j[k]. Four at a time the passes read up to
-  // the next multiple of four, so those must be particles too (whose
-  // results are not used).
+  // k's particles are i[k] and j[k]. Eight at a time the passes read up
+  // to the next multiple of eight (kLanes), so those must be particles too
+  // (whose results are not used).
+  static constexpr std::size_t kLanes = 8;
   const std::uint32_t* i = nullptr;
   const std::uint32_t* j = nullptr;
   // separations() puts d = x_j - x_i (nearest image) and r2 = |d|^2 here;
@@ -72,9 +73,10 @@ void separations(PairBatch& b, const double* x, const double* y, const double* z
 bool scale_by_normal(PairBatch& b, const NormalProfile::PairTable& table, double r2_lo,
                      double r2_max);
 
-// Whether the batches use AVX2 (the processor has it and it is not turned
-// off); set_pair_simd(false) turns it off, for a test that compares the two.
-bool pair_simd();
-void set_pair_simd(bool on);
+// How many entries at a time the batches take: 8 (AVX-512F), 4 (AVX2) or
+// 1, the widest the processor has up to the limit set_pair_lanes(1, 4 or 8)
+// sets (8 unless set: for a test that compares them).
+int pair_lanes();
+void set_pair_lanes(int most);
 
 }  // namespace coagulum
