@@ -20,32 +20,11 @@
 #include "framework/config/compose.hpp"
 #include "framework/config/scenario.hpp"
 #include "framework/engine/scene.hpp"
+#include "tests/run_support.hpp"
 
 using namespace coagulum;
 
 namespace {
-
-// 637 discs at phi = 0.40, sheared at 1e7 s^-1 with every paper plug-in, so
-// that contacts with springs form within the 100 steps; the 3D cell (about
-// 1760 spheres) adds twisting and a low barrier.
-const char* kCell = R"(scenario: reuse
-seed: 5
-material: { R_p: 50e-9, rho_p: 1050, E: 40e6, nu: 0.2, gamma: 3e-3 }
-fluid:    { eta_F: 1.0e-3, T: 298.15, eps_r: 78.5 }
-domain:   { kind: shear_cell_2d, L: 5e-6, phi: 0.40, G: 1.0e7, min_gap: 1e-9 }
-interactions:
-  vdw:                { A_H: 1.3e-20, h_cut: 30e-9 }
-  edl:                { psi0: -0.040, kappa_inv: 1e-9, h_cut: 30e-9 }
-  jkr_shifted:        {}
-  normal_dissipation: { alpha_f: 0.34 }
-  sliding:            { mu_f: 0.3 }
-  rolling:            { theta_crit: 0.01 }
-  hydration_wall:     { F0: 2e8, delta0: 3e-10 }
-  stokes_drag:        {}
-  fluid_torque:       {}
-integrator: { kind: verlet, dt: 1e-10 }
-run:      { t_end: 1e-8, sample_dt: 1e-9 }
-)";
 
 bool same(const Forces& a, const Forces& b) {
   return (a.fx == b.fx).all() && (a.fy == b.fy).all() && (a.torque == b.torque).all() &&
@@ -57,10 +36,15 @@ bool same(const Forces& a, const Forces& b) {
 
 TEST_CASE(
     "kinematics reuse: the evaluation after end_step equals one computed anew - bit for bit") {
+  // The run tests' small cell (tests/run_support.hpp) made 5 um long (about
+  // 640 discs: above the 512 from which the pair loop runs in parallel) and
+  // sheared at 1e7 s^-1, so that contacts with springs form within the 100
+  // steps; in 3D about 1760 spheres, with twisting.
+  const std::vector<std::string> common{"domain.L=5e-6", "domain.G=1.0e7"};
   const std::vector<std::vector<std::string>> cells{
-      {},
+      {"interactions.edl.psi0=-0.040"},
       {"domain.kind=shear_cell_3d", "domain.L=1.6e-6", "domain.H=1.2e-6", "domain.W=1.2e-6",
-       "interactions.edl.psi0=-0.010", "interactions.twisting={}"}};
+       "interactions.twisting={}"}};
   for (const int threads : {1, 2}) {
 #ifdef _OPENMP
     const int saved = omp_get_max_threads();
@@ -71,7 +55,9 @@ TEST_CASE(
     for (const auto& sets : cells) {
       CAPTURE(threads);
       CAPTURE(sets.size());
-      const Scenario sc = parse_scenario(kCell, "<reuse>", sets);
+      std::vector<std::string> all = common;
+      all.insert(all.end(), sets.begin(), sets.end());
+      const Scenario sc = test::tiny(all);
       auto scene = Scene::build(compose(sc));
       auto in = Registry::global().make<Integrator>(sc.integrator_kind, sc.integrator, sc.medium);
       const double dt = 1e-10;
@@ -86,15 +72,18 @@ TEST_CASE(
       Forces reused;
       scene->end_step_and_compute(reused, rate, dt);
       REQUIRE(scene->contacts().size() > 10);
+      // The same evaluation with nothing kept from end_step.
+      scene->restore_contacts(scene->contacts(), scene->history);
       Forces anew;
       std::vector<double> rate_anew(scene->history.size(), -1.0);
       scene->compute(scene->state, scene->history.data(), anew, rate_anew.data());
       CHECK(same(reused, anew));
       CHECK(rate == rate_anew);
       // A contact turned half round about its centre (its two particles'
-      // places swapped): the same distance, bit for bit, but the opposite
-      // separation. The evaluation must see the new normal, as one with
-      // nothing kept from end_step does.
+      // places swapped) after end_step: the same distance, bit for bit, but
+      // the opposite separation. The evaluation must see the new normal, as
+      // one with nothing kept from end_step does.
+      scene->end_step();
       const Contact c = scene->contacts().front();
       State& st = scene->state;
       std::swap(st.x[c.i], st.x[c.j]);
