@@ -567,8 +567,8 @@ Approach Scene::pair_rows(const State& s, std::size_t begin, std::size_t end, co
     spill->to[u].push_back({static_cast<std::uint32_t>(j), {a0, a1, a2, a3, a4, a5}});
   };
   const Kinematics<D>* const kin_now =
-      kinematics_current_ && &s == &state && kin_cache<D>().size() == contact_at_.size()
-          ? kin_cache<D>().data()
+      kinematics_current_ && &s == &state && kin_cache<D>(*this).size() == contact_at_.size()
+          ? kin_cache<D>(*this).data()
           : nullptr;
   // The closest approaches met (Approach), in locals for the same reason:
   // those of the pairs not in contact, and those of the contacts.
@@ -595,7 +595,7 @@ Approach Scene::pair_rows(const State& s, std::size_t begin, std::size_t end, co
       nx = at->n[0];
       ny = at->n[1];
       nz = at->n[2];
-      g = geom_cache_[static_cast<std::size_t>(slot)];
+      g = at->g;
     } else {
       r = std::sqrt(r2);
       const double inv_r = 1.0 / r;
@@ -603,9 +603,7 @@ Approach Scene::pair_rows(const State& s, std::size_t begin, std::size_t end, co
       ny = dy * inv_r;
       nz = dz * inv_r;
       const double h = r - R2_;
-      g = known && geom_cache_[static_cast<std::size_t>(slot)].h == h
-              ? geom_cache_[static_cast<std::size_t>(slot)]
-              : cm_->geometry(h);
+      g = known && at->g.h == h ? at->g : cm_->geometry(h);
     }
     const double lever = 0.5 * r;
     // end_step's kinematics of this pair where they are of this very state
@@ -889,7 +887,7 @@ bool Scene::end_step_d() {
         at.r = std::sqrt(q.r2);
         const double inv_r = 1.0 / at.r;
         for (int a = 0; a < 3; ++a) at.n[a] = q.d[a] * inv_r;
-        geom_cache_[k] = cm->geometry(at.r - R2);
+        at.g = cm->geometry(at.r - R2);
       }
       now[k] = c;
       slot = static_cast<std::int32_t>(k);
@@ -903,14 +901,14 @@ bool Scene::end_step_d() {
     for (std::size_t q = k0; q < k; ++q) {
       const std::size_t i = now[q].i, j = now[q].j;
       const ContactAt& at = contact_at_[q];
-      Kinematics<D>& kin = kin_cache<D>()[q];
+      Kinematics<D>& kin = kin_cache<D>(*this)[q];
       if constexpr (D == 2)
         kin = kinematics(state, i, j, at.n[0], at.n[1], 0.5 * at.r, cc.R_star);
       else
         kin = kinematics3(state, i, j, {at.n[0], at.n[1], at.n[2]}, 0.5 * at.r, cc.R_star,
                           image_dv(b3, state.y[i], state.y[j]));
     }
-    const Kinematics<D>* kin = kin_cache<D>().data();
+    const Kinematics<D>* kin = kin_cache<D>(*this).data();
     for (std::size_t t = 0; t < contact_terms_.size(); ++t) {
       const ContactTerm& term = *contact_terms_[t];
       const int m = term.history_size(D);
@@ -919,7 +917,7 @@ bool Scene::end_step_d() {
         double* hp = hist.data() + now[q].offset + history_offsets_[t];
         std::array<double, kMaxHistory> before;
         std::copy(hp, hp + m, before.begin());
-        term.project_history(geom_cache_[q], cc, kin[q], hp);
+        term.project_history(contact_at_[q].g, cc, kin[q], hp);
         if constexpr (D == 2) {
           if (!std::equal(hp, hp + m, before.begin())) changed |= kJump;
         } else {
@@ -941,8 +939,7 @@ bool Scene::end_step_d() {
     const std::size_t total = mark(0, n_near);
     now.resize(total);
     hist.resize(total * H);
-    geom_cache_.resize(H > 0 ? total : 0);
-    kin_cache<D>().resize(H > 0 ? total : 0);
+    kin_cache<D>(*this).resize(H > 0 ? total : 0);
     contact_at_.resize(H > 0 ? total : 0);
     any_changed = fill(0, n_near, 0);
   } else {
@@ -967,8 +964,7 @@ bool Scene::end_step_d() {
         for (std::size_t u = 1; u <= size; ++u) counts[u] += counts[u - 1];
         now.resize(counts[size]);
         hist.resize(counts[size] * H);
-        geom_cache_.resize(H > 0 ? counts[size] : 0);
-        kin_cache<D>().resize(H > 0 ? counts[size] : 0);
+        kin_cache<D>(*this).resize(H > 0 ? counts[size] : 0);
         contact_at_.resize(H > 0 ? counts[size] : 0);
       }
       t.barrier();
@@ -1016,7 +1012,6 @@ void Scene::restore_contacts(std::vector<Contact> contacts, std::vector<double> 
   contacts_ = std::move(contacts);
   history = std::move(hist);
   slots_build_ = ~std::uint64_t{0};  // remap on the next evaluation
-  geom_cache_.clear();
   contact_at_.clear();
   kin2_cache_.clear();
   kin3_cache_.clear();

@@ -282,35 +282,28 @@ class Scene {
     double r2;
   };
   std::vector<NearSeparation> near_sep_;
-  // Per contact (when the contact terms keep history): the separation
-  // end_step found, the distance and the unit normal (0 along z in 2D).
+  // Per contact (when the contact terms keep history), as end_step found
+  // it: the separation, the distance, the unit normal (0 along z in 2D) and
+  // the geometry. The pair loop reuses them where it meets the pair at that
+  // separation, the geometry alone where at that h.
   struct ContactAt {
     double d[3];
     double r;
     double n[3];
+    ContactGeom g;
   };
   std::vector<ContactAt> contact_at_;
-  // Per contact: the geometry end_step computed (when the contact terms keep
-  // history); the pair loop reuses it when it meets the pair at the same h.
-  std::vector<ContactGeom> geom_cache_;
-  // Per contact: the kinematics end_step computed with that geometry, valid
-  // for the evaluation end_step_and_compute makes at the same state
+  // Per contact: the kinematics end_step computed with them, valid for the
+  // evaluation end_step_and_compute makes at the same state
   // (kinematics_current_ set), whose velocities they are.
   std::vector<Kinematics<2>> kin2_cache_;
   std::vector<Kinematics<3>> kin3_cache_;
-  template <int D>
-  std::vector<Kinematics<D>>& kin_cache() {
+  template <int D, class Self>
+  static auto& kin_cache(Self& self) {
     if constexpr (D == 3)
-      return kin3_cache_;
+      return self.kin3_cache_;
     else
-      return kin2_cache_;
-  }
-  template <int D>
-  const std::vector<Kinematics<D>>& kin_cache() const {
-    if constexpr (D == 3)
-      return kin3_cache_;
-    else
-      return kin2_cache_;
+      return self.kin2_cache_;
   }
   bool kinematics_current_ = false;
   // Prefix sums of the pair loop's cost per neighbour row, from the contact
