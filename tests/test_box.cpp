@@ -448,6 +448,28 @@ TEST_CASE("cell grid: the neighbour list in 3D lists every pair within its range
   CHECK_FALSE(nl.stale(0.0, {p[0].data(), p[1].data(), p[2].data()}, 800));
 }
 
+TEST_CASE("cell grid: the near entries are the listed pairs within r_near - with their pairs") {
+  std::mt19937_64 rng(37);
+  const Box3 b = Box3{}.with_period(0, 5.0).with_walls(1, 0.0, 2.0).with_period(2, 4.0);
+  const auto p = random_points<3>(b, {0.0, 0.0, 0.0}, {5.0, 2.0, 4.0}, 800, rng);
+  NeighborList<3> nl;
+  nl.configure(0.4, 0.1, b, 0.0, 0.25);
+  nl.build(0.0, {p[0].data(), p[1].data(), p[2].data()}, 800);
+  const std::vector<std::uint32_t>& near = nl.near();
+  const auto& pairs = nl.near_pairs();
+  REQUIRE(pairs.size() == near.size());
+  CHECK(std::is_sorted(near.begin(), near.end()));
+  std::set<Pair> found;
+  for (std::size_t e = 0; e < near.size(); ++e) {
+    CHECK(pairs[e][0] == nl.rows_of_entries()[near[e]]);
+    CHECK(pairs[e][1] == nl.begin(0)[near[e]]);
+    found.emplace(pairs[e][0], pairs[e][1]);
+  }
+  const std::set<Pair> want = brute_pairs<3>(b, p, 0.25);
+  CHECK(want.size() > 10);
+  CHECK(found == want);
+}
+
 TEST_CASE("cell grid: a position that is not finite is refused with the neighbour search's words") {
   const double nan = std::nan(""), inf = std::numeric_limits<double>::infinity();
   for (const double bad : {nan, inf, -inf}) {

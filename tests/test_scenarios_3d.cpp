@@ -6,6 +6,7 @@
 #include <doctest/doctest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <set>
 #include <utility>
@@ -58,6 +59,17 @@ void check_scenario(const std::string& rel, std::size_t n_expected, std::size_t 
         least = std::min(least, r);
       }
   MESSAGE(rel << ": " << s.size() << " spheres, least surface gap " << (least - 2 * R) << " m");
+  // In memory order: bands in y as high as the interaction range, rows in z
+  // as deep within a band, x increasing within a row.
+  const double band = 2 * R + std::max(scene->profile().range(), scene->profile().h_x());
+  const double y_lo = s.y.minCoeff(), z_lo = s.z.minCoeff();
+  auto key = [&](std::size_t k) {
+    return std::array<double, 3>{std::floor((s.y[k] - y_lo) / band),
+                                 std::floor((s.z[k] - z_lo) / band), s.x[k]};
+  };
+  int out_of_order = 0;
+  for (std::size_t k = 1; k < s.size(); ++k) out_of_order += key(k) < key(k - 1);
+  CHECK(out_of_order == 0);
   CHECK(least - 2 * R >= gap * (1 - 1e-9));
   CHECK(bonded.size() == bonds);
   CHECK(scene->contacts().size() == bonds);

@@ -85,6 +85,7 @@ void NeighborList<D>::build(double t, const Points& p, std::size_t n) {
   list_.clear();
   row_.clear();
   near_.clear();
+  near_pairs_.clear();
   if (n == 0) return;
   const double r_list = r_cut_ + skin_, r2 = r_list * r_list;
 
@@ -122,6 +123,7 @@ void NeighborList<D>::build(double t, const Points& p, std::size_t n) {
     for (const std::uint32_t j : row) {
       if (dist2(i, j) < r_near_ * r_near_) {
         near_.push_back(static_cast<std::uint32_t>(list_.size()));
+        near_pairs_.push_back({static_cast<std::uint32_t>(i), j});
       }
       list_.push_back(j);
       row_.push_back(static_cast<std::uint32_t>(i));

@@ -99,12 +99,16 @@ class NeighborList {
   // The near entries: positions in the list (ascending; their rows are
   // rows_of_entries() there).
   const std::vector<std::uint32_t>& near() const { return near_; }
+  // The near entries' pairs (row, second particle), as near(): a loop over
+  // them then reads the list nowhere else.
+  const std::vector<std::array<std::uint32_t, 2>>& near_pairs() const { return near_pairs_; }
   std::uint64_t builds() const { return builds_; }
 
  private:
   double r_cut_ = 0, skin_ = 0, G_ = 0, t0_ = 0, r_near_ = 0, u0_ = 0;
   Box<D> box_;
   std::vector<std::uint32_t> near_;
+  std::vector<std::array<std::uint32_t, 2>> near_pairs_;
   std::array<std::vector<double>, D> p0_;  // positions at the build
   std::vector<std::size_t> start_;
   std::vector<std::uint32_t> list_, row_;

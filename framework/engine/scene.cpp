@@ -98,16 +98,22 @@ void Scene::sort_spatially() {
   State& s = state;
   const std::size_t n = s.size();
   if (n < 2) return;
-  // Bands in y as high as a neighbour-list cell, by x within a band: the
-  // neighbours of a particle then lie within a few bands of it in memory, and
-  // stay there under a shear along x.
+  // Bands in y as high as a neighbour-list cell, in 3D each band in rows
+  // as deep in z, by x within a band (a row): the neighbours of a particle
+  // then lie in a few runs of nearby particles in memory (its own row, the
+  // rows beside it, the band above), which a loop over the particles walks
+  // in step, and stay there under a shear along x.
   const double band = 2 * medium_.R_p + std::max(profile_->range(), profile_->h_x());
   const double y_lo = s.y.minCoeff();
+  const double z_lo = s.three_d() ? s.z.minCoeff() : 0.0;
   std::vector<std::uint32_t> order(n);
   for (std::size_t i = 0; i < n; ++i) order[i] = static_cast<std::uint32_t>(i);
-  auto key = [&](std::uint32_t i) { return std::floor((s.y[i] - y_lo) / band); };
+  auto key = [&](std::uint32_t i) {
+    return std::array<double, 2>{std::floor((s.y[i] - y_lo) / band),
+                                 s.three_d() ? std::floor((s.z[i] - z_lo) / band) : 0.0};
+  };
   std::sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) {
-    const double ka = key(a), kb = key(b);
+    const std::array<double, 2> ka = key(a), kb = key(b);
     return ka != kb ? ka < kb : s.x[a] < s.x[b];
   });
   State sorted;
@@ -447,9 +453,26 @@ void Scene::compute(const State& s, const double* hist, Forces& f, double* hist_
     return pair_rows<2>(s, begin, end, hist, hist_rate, out, spill);
   };
   const int threads = threads_for(n);
+  const auto n3 = static_cast<Eigen::Index>(dim_ == 3 ? n : 0);
+  f.fx.resize(static_cast<Eigen::Index>(n));
+  f.fy.resize(static_cast<Eigen::Index>(n));
+  f.torque.resize(static_cast<Eigen::Index>(n));
+  f.fz.resize(n3);
+  f.torque_x.resize(n3);
+  f.torque_y.resize(n3);
+  const std::array<double*, 6> out{f.fx.data(), f.fy.data(),       f.torque.data(),
+                                   f.fz.data(), f.torque_x.data(), f.torque_y.data()};
+  const int width = dim_ == 3 ? 6 : 3;
   if (threads == 1) {
-    f.reset(n, dim_);
-    const double gap = particle_forces(s, 0, n, f);
+    // Cleared and given their particle and wall terms block by block, so
+    // that the terms find the forces in the cache.
+    constexpr std::size_t kBlock = 2048;
+    double gap = std::numeric_limits<double>::infinity();
+    for (std::size_t lo = 0; lo < n; lo += kBlock) {
+      const std::size_t hi = std::min(n, lo + kBlock);
+      for (int k = 0; k < width; ++k) std::fill(out[k] + lo, out[k] + hi, 0.0);
+      gap = std::min(gap, particle_forces(s, lo, hi, f));
+    }
     f.approach = rows_into(0, rows, f, nullptr);
     f.approach.wall_gap = gap;
     f.approach.valid = true;
@@ -469,22 +492,12 @@ void Scene::compute(const State& s, const double* hist, Forces& f, double* hist_
   const std::vector<std::size_t>& cut = blocks(n, threads);
   const auto team = static_cast<std::size_t>(threads);
   const std::size_t chunks = chunk_cut_.size() - 1;
-  const int width = dim_ == 3 ? 6 : 3;
   spills_.resize(chunks);
   for (std::size_t c = 0; c < chunks; ++c) {
     spills_[c].chunk = c;
     spills_[c].to.resize(chunks);
   }
   thread_seconds_.assign(team, 0.0);
-  const auto n3 = static_cast<Eigen::Index>(dim_ == 3 ? n : 0);
-  f.fx.resize(static_cast<Eigen::Index>(n));
-  f.fy.resize(static_cast<Eigen::Index>(n));
-  f.torque.resize(static_cast<Eigen::Index>(n));
-  f.fz.resize(n3);
-  f.torque_x.resize(n3);
-  f.torque_y.resize(n3);
-  const std::array<double*, 6> out{f.fx.data(), f.fy.data(),       f.torque.data(),
-                                   f.fz.data(), f.torque_x.data(), f.torque_y.data()};
   // Chunk c of a run whose particles end at run_end.
   auto own = [&](std::size_t c, std::size_t run_end) {
     const std::size_t lo = chunk_cut_[c], hi = chunk_cut_[c + 1];
@@ -689,11 +702,6 @@ Approach Scene::pair_rows(const State& s, std::size_t begin, std::size_t end, co
   double* const Fy = fy;
   [[maybe_unused]] double* const Fz = fz;
   const std::size_t J_from = j_from;
-  // With many particles the forces of the pairs' second particles are
-  // fetched while the batch is filled, for the additions at its end: the
-  // force arrays no longer fit in the caches of one core. Below that it
-  // costs more than it saves (docs/performance.md, What made it fast).
-  const bool fetch_ahead = s.size() >= kFetchAheadFrom;
   constexpr double kInf = std::numeric_limits<double>::infinity();
   // The entries of rows [begin, end) in batches that point into the list
   // and its rows of entries: no test for where a row ends (which a branch
@@ -707,12 +715,6 @@ Approach Scene::pair_rows(const State& s, std::size_t begin, std::size_t end, co
     b.m = std::min<std::size_t>(PairBatch::kSize, static_cast<std::size_t>(last - p));
     b.i = row_of + (p - base);
     b.j = p;
-    if (fetch_ahead)
-      for (std::size_t k = 0; k < b.m; ++k) {
-        __builtin_prefetch(Fx + p[k], 1);
-        __builtin_prefetch(Fy + p[k], 1);
-        if constexpr (D == 3) __builtin_prefetch(Fz + p[k], 1);
-      }
     p += b.m;
     separations(b, x, y, z, images);
     const bool scaled = scale_by_normal(b, table, r2_hx, r2_max);
@@ -801,9 +803,8 @@ bool Scene::end_step_d() {
   const double R2 = 2 * medium_.R_p;
   const auto H = static_cast<std::size_t>(history_size_);
   const ContactConstants& cc = cm->constants();
-  const std::uint32_t* base = nl.begin(0);
   const std::vector<std::uint32_t>& near = nl.near();
-  const std::uint32_t* const row_of = nl.rows_of_entries();
+  const std::array<std::uint32_t, 2>* const near_ij = nl.near_pairs().data();
   const std::size_t n_near = near.size();
   // Three passes over the near entries (those that can be in contact), each
   // thread over the entries of the rows of its block of particles (blocks(),
@@ -829,7 +830,7 @@ bool Scene::end_step_d() {
   auto mark = [&](std::size_t lo, std::size_t hi) {
     std::size_t c = 0;
     for (std::size_t e = lo; e < hi; ++e) {
-      const std::size_t i = row_of[near[e]], j = base[near[e]];
+      const std::size_t i = near_ij[e][0], j = near_ij[e][1];
       NearSeparation& q = near_sep_[e];  // the pair loop's separation and test
       if constexpr (D == 2) {
         separation(state, i, j, q.d[0], q.d[1]);
@@ -862,7 +863,7 @@ bool Scene::end_step_d() {
         slot = -1;
         continue;
       }
-      const std::size_t i = row_of[near[e]], j = base[near[e]];
+      const std::size_t i = near_ij[e][0], j = near_ij[e][1];
       Contact c{static_cast<std::uint32_t>(i), static_cast<std::uint32_t>(j), k * H};
       double* hp0 = hist.data() + c.offset;
       if (slot >= 0) {
@@ -953,9 +954,10 @@ bool Scene::end_step_d() {
       // The entries of this thread's rows.
       auto entry = [&](std::size_t b) {
         return static_cast<std::size_t>(
-            std::partition_point(near.begin(), near.end(),
-                                 [&](std::uint32_t q) { return row_of[q] < cut[b]; }) -
-            near.begin());
+            std::partition_point(
+                near_ij, near_ij + n_near,
+                [&](const std::array<std::uint32_t, 2>& q) { return q[0] < cut[b]; }) -
+            near_ij);
       };
       const std::size_t lo = me == 0 ? 0 : entry(me), hi = me + 1 == size ? n_near : entry(me + 1);
       counts[me + 1] = mark(lo, hi);

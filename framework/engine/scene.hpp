@@ -333,8 +333,6 @@ class Scene {
   // The neighbour-list skin in units of R_p: where it starts, its bounds.
   // And the evaluations a list should last (adapt_skin).
   static constexpr double kSkinStart = 0.05, kSkinMin = 0.02, kSkinMax = 0.5;
-  // From this many particles the pair loop prefetches the forces it adds to.
-  static constexpr std::size_t kFetchAheadFrom = 32768;
   static constexpr std::uint64_t kListEvaluations = 250;
   mutable NeighborList<2> neighbors_;
   mutable NeighborList<3> neighbors3_;
