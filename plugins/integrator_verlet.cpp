@@ -191,11 +191,17 @@ class Verlet final : public Integrator {
       kick<true>(scene, s, h, h, open);
       relax(scene, dt, steps_);
       drift(scene, s, h);
+      s.t = t_new;
+      scene.end_step_and_compute(f_, rate_, dt);
     } else {
-      kick<true>(scene, s, h, dt, open);
+      // The kicks and drift in the scene's pass over the particles that
+      // also checks the neighbour list and starts the new forces.
+      const auto update = [&](std::size_t lo, std::size_t hi) {
+        kick_range<true>(s, lo, hi, h, dt, open);
+      };
+      s.t = t_new;
+      scene.end_step_and_compute(f_, rate_, dt, ParticleUpdate::of(update));
     }
-    s.t = t_new;
-    scene.end_step_and_compute(f_, rate_, dt);
     if (last || !fuse)
       kick(scene, s, h);
     else
@@ -415,23 +421,28 @@ class Verlet final : public Integrator {
   // first, as its own addition.
   template <bool Drift = false>
   void kick(const Scene& scene, State& s, double h, double dt = 0, double h_open = 0) const {
-    const std::size_t n = s.size();
+    scene.for_blocks(s.size(), [&](std::size_t lo, std::size_t hi, int) {
+      kick_range<Drift>(s, lo, hi, h, dt, h_open);
+    });
+  }
+  // kick over the particles [lo, hi).
+  template <bool Drift>
+  void kick_range(State& s, std::size_t lo, std::size_t hi, double h, double dt,
+                  double h_open) const {
     const double a = h / m_, b = h / I_;
     const double a0 = h_open / m_, b0 = h_open / I_;
     const bool three = s.three_d();
     // One component per loop over distinct arrays, which the compiler
     // vectorises; the spins drift nothing.
     const bool open = h_open != 0;
-    scene.for_blocks(n, [&](std::size_t lo, std::size_t hi, int) {
-      kick_array<Drift>(open, s.vx.data(), f_.fx.data(), s.x.data(), a0, a, dt, lo, hi);
-      kick_array<Drift>(open, s.vy.data(), f_.fy.data(), s.y.data(), a0, a, dt, lo, hi);
-      if (three) kick_array<Drift>(open, s.vz.data(), f_.fz.data(), s.z.data(), a0, a, dt, lo, hi);
-      kick_array<false>(open, s.omega.data(), f_.torque.data(), nullptr, b0, b, 0, lo, hi);
-      if (three) {
-        kick_array<false>(open, s.omega_x.data(), f_.torque_x.data(), nullptr, b0, b, 0, lo, hi);
-        kick_array<false>(open, s.omega_y.data(), f_.torque_y.data(), nullptr, b0, b, 0, lo, hi);
-      }
-    });
+    kick_array<Drift>(open, s.vx.data(), f_.fx.data(), s.x.data(), a0, a, dt, lo, hi);
+    kick_array<Drift>(open, s.vy.data(), f_.fy.data(), s.y.data(), a0, a, dt, lo, hi);
+    if (three) kick_array<Drift>(open, s.vz.data(), f_.fz.data(), s.z.data(), a0, a, dt, lo, hi);
+    kick_array<false>(open, s.omega.data(), f_.torque.data(), nullptr, b0, b, 0, lo, hi);
+    if (three) {
+      kick_array<false>(open, s.omega_x.data(), f_.torque_x.data(), nullptr, b0, b, 0, lo, hi);
+      kick_array<false>(open, s.omega_y.data(), f_.torque_y.data(), nullptr, b0, b, 0, lo, hi);
+    }
   }
   template <bool Drift>
   static void kick_array(bool open, double* v, const double* F, double* q, double c0, double c,

@@ -190,11 +190,12 @@ void Scene::adapt_skin(NeighborList<D>& nl, double t) const {
   nl.set_skin(skin, r_near_for(skin));
 }
 
-void Scene::ensure_neighbors(const State& s) const {
+void Scene::ensure_neighbors(const State& s, const double* m2) const {
   // Whether list nl misses a pair: its particles' largest displacement
   // measured by the threads' blocks of them.
   auto stale = [&](const auto& nl, const auto& p) {
     if (!nl.comparable(s.t, s.size())) return true;
+    if (m2) return nl.beyond_skin(s.t, *m2);
     thread_part_.assign(static_cast<std::size_t>(threads_for(s.size())), 0.0);
     for_blocks(s.size(), [&](std::size_t lo, std::size_t hi, int k) {
       thread_part_[static_cast<std::size_t>(k)] = nl.displacement2(s.t, p, lo, hi);
@@ -354,6 +355,14 @@ double Scene::particle_forces(const State& s, std::size_t begin, std::size_t end
   return std::min(std::min(g0, g1), std::min(g2, g3));
 }
 
+double Scene::start_forces(const State& s, std::size_t begin, std::size_t end, Forces& f) const {
+  for (double* a : {f.fx.data(), f.fy.data(), f.torque.data()}) std::fill(a + begin, a + end, 0.0);
+  if (dim_ == 3)
+    for (double* a : {f.fz.data(), f.torque_x.data(), f.torque_y.data()})
+      std::fill(a + begin, a + end, 0.0);
+  return particle_forces(s, begin, end, f);
+}
+
 int Scene::threads_for(std::size_t n) const {
 #ifdef _OPENMP
   // Inside an enclosing parallel region its threads are the parallelism.
@@ -463,16 +472,15 @@ void Scene::compute(const State& s, const double* hist, Forces& f, double* hist_
   const std::array<double*, 6> out{f.fx.data(), f.fy.data(),       f.torque.data(),
                                    f.fz.data(), f.torque_x.data(), f.torque_y.data()};
   const int width = dim_ == 3 ? 6 : 3;
+  const bool terms_in = terms_in_;
+  terms_in_ = false;
   if (threads == 1) {
     // Cleared and given their particle and wall terms block by block, so
     // that the terms find the forces in the cache.
     constexpr std::size_t kBlock = 2048;
-    double gap = std::numeric_limits<double>::infinity();
-    for (std::size_t lo = 0; lo < n; lo += kBlock) {
-      const std::size_t hi = std::min(n, lo + kBlock);
-      for (int k = 0; k < width; ++k) std::fill(out[k] + lo, out[k] + hi, 0.0);
-      gap = std::min(gap, particle_forces(s, lo, hi, f));
-    }
+    double gap = terms_in ? terms_gap_ : std::numeric_limits<double>::infinity();
+    for (std::size_t lo = 0; !terms_in && lo < n; lo += kBlock)
+      gap = std::min(gap, start_forces(s, lo, std::min(n, lo + kBlock), f));
     f.approach = rows_into(0, rows, f, nullptr);
     f.approach.wall_gap = gap;
     f.approach.valid = true;
@@ -501,8 +509,7 @@ void Scene::compute(const State& s, const double* hist, Forces& f, double* hist_
   // Chunk c of a run whose particles end at run_end.
   auto own = [&](std::size_t c, std::size_t run_end) {
     const std::size_t lo = chunk_cut_[c], hi = chunk_cut_[c + 1];
-    for (int k = 0; k < width; ++k) std::fill(out[k] + lo, out[k] + hi, 0.0);
-    const double gap = particle_forces(s, lo, hi, f);
+    const double gap = terms_in ? terms_gap_ : start_forces(s, lo, hi, f);
     Spill& sp = spills_[c];
     for (auto& to : sp.to) to.clear();
     sp.direct_to = run_end;
@@ -764,7 +771,59 @@ double Scene::contact_rate2(double h) const {
 
 bool Scene::end_step() { return dim_ == 3 ? end_step_d<3>() : end_step_d<2>(); }
 
-bool Scene::end_step_and_compute(Forces& f, std::vector<double>& hist_rate, double dt) {
+void Scene::update_and_terms(ParticleUpdate update, Forces& f) {
+  const std::size_t n = state.size();
+  const int threads = threads_for(n);
+  const auto team = static_cast<std::size_t>(threads);
+  const bool pairs = has_pair_terms();
+  const double t = state.t;
+  const bool measured =
+      pairs && (dim_ == 3 ? neighbors3_.comparable(t, n) : neighbors_.comparable(t, n));
+  thread_part_.assign(team, 0.0);
+  thread_gap_.assign(team, std::numeric_limits<double>::infinity());
+  // Blocks small enough that a block's data stays in the core's cache
+  // from the update to the terms.
+  constexpr std::size_t kBlock = 2048;
+  for_blocks(n, [&](std::size_t lo, std::size_t hi, int k) {
+    double m2 = 0, gap = std::numeric_limits<double>::infinity();
+    for (std::size_t b = lo; b < hi; b += kBlock) {
+      const std::size_t e = std::min(hi, b + kBlock);
+      update.call(update.fn, b, e);
+      if (measured) {
+        const double d2 = dim_ == 3
+                              ? neighbors3_.displacement2(
+                                    t, {state.x.data(), state.y.data(), state.z.data()}, b, e)
+                              : neighbors_.displacement2(t, {state.x.data(), state.y.data()}, b, e);
+        m2 = std::max(m2, d2);
+      }
+      gap = std::min(gap, start_forces(state, b, e, f));
+    }
+    thread_part_[static_cast<std::size_t>(k)] = m2;
+    thread_gap_[static_cast<std::size_t>(k)] = gap;
+  });
+  terms_gap_ = *std::min_element(thread_gap_.begin(), thread_gap_.end());
+  if (pairs) {
+    const double m2 = *std::max_element(thread_part_.begin(), thread_part_.end());
+    ensure_neighbors(state, &m2);
+    neighbors_checked_ = true;
+  }
+  terms_in_ = true;
+}
+
+bool Scene::end_step_and_compute(Forces& f, std::vector<double>& hist_rate, double dt,
+                                 ParticleUpdate update) {
+  const auto n = static_cast<Eigen::Index>(state.size());
+  const bool fused = update.call && f.fx.size() == n && f.fy.size() == n && f.torque.size() == n &&
+                     (dim_ != 3 || f.fz.size() == n);
+  if (update.call && !fused)
+    for_blocks(state.size(),
+               [&](std::size_t lo, std::size_t hi, int) { update.call(update.fn, lo, hi); });
+  try {
+    if (fused) update_and_terms(update, f);
+  } catch (...) {
+    neighbors_checked_ = terms_in_ = false;
+    throw;
+  }
   if (hist_rate.size() == history.size() && profile_->contact()) {
     advance_rate_ = hist_rate.data();
     advance_dt_ = dt;
@@ -777,20 +836,21 @@ bool Scene::end_step_and_compute(Forces& f, std::vector<double>& hist_rate, doub
     changed = end_step();
   } catch (...) {
     advance_rate_ = nullptr;
+    neighbors_checked_ = terms_in_ = false;
     throw;
   }
   advance_rate_ = nullptr;
   hist_rate.resize(history.size());
   // end_step checks the list only when there are contacts to keep.
-  neighbors_checked_ = profile_->contact() != nullptr;
-  kinematics_current_ = neighbors_checked_;
+  neighbors_checked_ = neighbors_checked_ || profile_->contact() != nullptr;
+  kinematics_current_ = profile_->contact() != nullptr;
   try {
     compute(state, history.data(), f, hist_rate.data());
   } catch (...) {
-    neighbors_checked_ = kinematics_current_ = false;
+    neighbors_checked_ = kinematics_current_ = terms_in_ = false;
     throw;
   }
-  neighbors_checked_ = kinematics_current_ = false;
+  neighbors_checked_ = kinematics_current_ = terms_in_ = false;
   return changed;
 }
 

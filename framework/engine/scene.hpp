@@ -23,6 +23,19 @@ struct Contact {
   std::size_t offset = 0;
 };
 
+// An update of the particles [lo, hi) of a state, made by
+// Scene::end_step_and_compute (which says when): a callable by reference.
+struct ParticleUpdate {
+  void (*call)(const void*, std::size_t, std::size_t) = nullptr;
+  const void* fn = nullptr;
+  template <class Fn>
+  static ParticleUpdate of(const Fn& f) {
+    return {
+        [](const void* p, std::size_t lo, std::size_t hi) { (*static_cast<const Fn*>(p))(lo, hi); },
+        &f};
+  }
+};
+
 // A scene: the state plus exactly the plug-ins its scenario composes.
 class Scene {
  public:
@@ -77,7 +90,16 @@ class Scene {
   // untouched in between), the new history rates into hist_rate (sized to
   // the history end_step leaves): one pass each over the history and the
   // particles fewer than the three calls. Returns end_step's answer.
-  bool end_step_and_compute(Forces& f, std::vector<double>& hist_rate, double dt);
+  //
+  // With an update (the integrator's kicks and drift into this state),
+  // that update first, made block by block of the particles in one pass
+  // with the neighbour list's check and the particle and wall terms of the
+  // state it leaves (the forces' first additions, in the order of compute):
+  // each particle's data is then read from memory once for all of them. The
+  // update of particles [lo, hi) may read the forces f of [lo, hi) alone,
+  // which the pass then replaces; the state's time is already the new one.
+  bool end_step_and_compute(Forces& f, std::vector<double>& hist_rate, double dt,
+                            ParticleUpdate update = {});
 
   // How the threads share n particles: threads_for(n) of them (OpenMP's
   // thread count; one below 512 particles and inside a parallel region).
@@ -238,8 +260,19 @@ class Scene {
   // Particle (fluid) and wall forces on particles [begin, end), added to f;
   // returns their smallest wall gap (infinite without wall terms).
   double particle_forces(const State& s, std::size_t begin, std::size_t end, Forces& f) const;
-  // The neighbour list for state s, with pair_slot_ matching it.
-  void ensure_neighbors(const State& s) const;
+  // The forces on particles [begin, end) cleared, then particle_forces.
+  double start_forces(const State& s, std::size_t begin, std::size_t end, Forces& f) const;
+  // The neighbour list for state s, with pair_slot_ matching it; with m2,
+  // the state's largest squared displacement from the list's build, found
+  // by the caller (displacement2 over every particle).
+  void ensure_neighbors(const State& s, const double* m2 = nullptr) const;
+  // end_step_and_compute's pass with an update (see there), into f.
+  void update_and_terms(ParticleUpdate update, Forces& f);
+  // Set by update_and_terms until compute has run: the forces hold the
+  // particle and wall terms of the state, whose least wall gap is terms_gap_.
+  mutable bool terms_in_ = false;
+  double terms_gap_ = 0;
+  std::vector<double> thread_gap_;
   // Set by end_step_and_compute between its two calls: the list end_step
   // checked is that of the state compute evaluates.
   mutable bool neighbors_checked_ = false;

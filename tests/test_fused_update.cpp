@@ -1,0 +1,123 @@
+// Scene::end_step_and_compute with an update (the Verlet integrators' kicks
+// and drift) makes the update block by block in one pass with the neighbour
+// list's check and the particle and wall terms: the state, forces, closest
+// approach, history rates, contacts and neighbour builds must be those of
+// the update made over all particles first and the evaluation after it,
+// bit for bit, in 2D and in 3D, on one thread and on two, also where the
+// update moves the particles far enough to need a new neighbour list.
+#include <doctest/doctest.h>
+#ifdef _OPENMP
+#include <omp.h>
+#endif
+
+#include <string>
+#include <vector>
+
+#include "framework/api/integrator.hpp"
+#include "framework/api/registry.hpp"
+#include "framework/config/compose.hpp"
+#include "framework/config/scenario.hpp"
+#include "framework/engine/scene.hpp"
+#include "tests/run_support.hpp"
+
+using namespace coagulum;
+
+namespace {
+
+bool same(const Forces& a, const Forces& b) {
+  return (a.fx == b.fx).all() && (a.fy == b.fy).all() && (a.torque == b.torque).all() &&
+         a.fz.size() == b.fz.size() && (a.fz == b.fz).all() && (a.torque_x == b.torque_x).all() &&
+         (a.torque_y == b.torque_y).all() && a.approach.r2_free == b.approach.r2_free &&
+         a.approach.r2_contact_min == b.approach.r2_contact_min &&
+         a.approach.r2_contact_max == b.approach.r2_contact_max &&
+         a.approach.wall_gap == b.approach.wall_gap && a.approach.valid == b.approach.valid;
+}
+
+bool same(const State& a, const State& b) {
+  return a.t == b.t && (a.x == b.x).all() && (a.y == b.y).all() && (a.z == b.z).all() &&
+         (a.vx == b.vx).all() && (a.vy == b.vy).all() && (a.vz == b.vz).all() &&
+         (a.omega == b.omega).all() && (a.omega_x == b.omega_x).all() &&
+         (a.omega_y == b.omega_y).all();
+}
+
+// A kick by the forces f of [lo, hi) and a drift, plus a shift along x of
+// `shift` (m) that the flow does not make.
+void update(State& s, const Forces& f, double dt, double shift, std::size_t lo, std::size_t hi) {
+  const double c = dt / 1e-16;
+  for (std::size_t i = lo; i < hi; ++i) {
+    s.vx[i] += c * f.fx[i];
+    s.vy[i] += c * f.fy[i];
+    s.omega[i] += 1e3 * c * f.torque[i];
+    s.x[i] += dt * s.vx[i] + shift;
+    s.y[i] += dt * s.vy[i];
+  }
+}
+
+}  // namespace
+
+TEST_CASE("fused update: end_step_and_compute with an update equals the update then the call") {
+  // The cells of tests/test_kinematics_reuse.cpp: contacts with springs
+  // after 100 steps, above the 512 particles from which the loops run in
+  // parallel.
+  const std::vector<std::string> common{"domain.L=5e-6", "domain.G=1.0e7"};
+  const std::vector<std::vector<std::string>> cells{
+      {"interactions.edl.psi0=-0.040"},
+      {"domain.kind=shear_cell_3d", "domain.L=1.6e-6", "domain.H=1.2e-6", "domain.W=1.2e-6",
+       "interactions.twisting={}"}};
+  for (const int threads : {1, 2}) {
+#ifdef _OPENMP
+    const int saved = omp_get_max_threads();
+    omp_set_num_threads(threads);
+#else
+    if (threads > 1) break;
+#endif
+    for (const auto& sets : cells) {
+      CAPTURE(threads);
+      CAPTURE(sets.size());
+      std::vector<std::string> all = common;
+      all.insert(all.end(), sets.begin(), sets.end());
+      const Scenario sc = test::tiny(all);
+      // Two scenes run alike to the same state.
+      auto fused = Scene::build(compose(sc));
+      auto plain = Scene::build(compose(sc));
+      const double dt = 1e-10;
+      for (Scene* scene : {fused.get(), plain.get()}) {
+        auto in = Registry::global().make<Integrator>(sc.integrator_kind, sc.integrator, sc.medium);
+        for (int k = 1; k <= 100; ++k) in->advance_to(*scene, k * dt);
+      }
+      REQUIRE(same(fused->state, plain->state));
+      REQUIRE(fused->contacts().size() > 10);
+      // A step within the skin, then one that moves every particle by a
+      // particle radius: the list must be built anew.
+      for (const double shift : {0.0, sc.medium.R_p}) {
+        CAPTURE(shift);
+        Forces ff, fp;
+        std::vector<double> rf(fused->history.size()), rp(plain->history.size());
+        fused->compute(fused->state, fused->history.data(), ff, rf.data());
+        plain->compute(plain->state, plain->history.data(), fp, rp.data());
+        REQUIRE(same(ff, fp));
+        const auto builds = fused->neighbor_builds();
+        REQUIRE(plain->neighbor_builds() == builds);
+        fused->state.t += dt;
+        plain->state.t += dt;
+        const auto kick = [&](std::size_t lo, std::size_t hi) {
+          update(fused->state, ff, dt, shift, lo, hi);
+        };
+        const bool changed_f = fused->end_step_and_compute(ff, rf, dt, ParticleUpdate::of(kick));
+        update(plain->state, fp, dt, shift, 0, plain->state.size());
+        const bool changed_p = plain->end_step_and_compute(fp, rp, dt);
+        CHECK(same(fused->state, plain->state));
+        CHECK(same(ff, fp));
+        CHECK(rf == rp);
+        CHECK(changed_f == changed_p);
+        CHECK(fused->contacts().size() == plain->contacts().size());
+        CHECK(fused->history == plain->history);
+        CHECK(fused->neighbor_builds() == plain->neighbor_builds());
+        if (shift > 0) CHECK(fused->neighbor_builds() > builds);
+      }
+    }
+#ifdef _OPENMP
+    omp_set_num_threads(saved);
+#endif
+  }
+}
