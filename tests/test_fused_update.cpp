@@ -1,10 +1,11 @@
 // Scene::end_step_and_compute with an update (the Verlet integrators' kicks
-// and drift) makes the update block by block in one pass with the neighbour
-// list's check and the particle and wall terms: the state, forces, closest
-// approach, history rates, contacts and neighbour builds must be those of
-// the update made over all particles first and the evaluation after it,
-// bit for bit, in 2D and in 3D, on one thread and on two, also where the
-// update moves the particles far enough to need a new neighbour list.
+// and drift) makes the update, on one thread, block by block in one pass
+// with the neighbour list's check and the particle and wall terms (on two,
+// over the threads' blocks first): the state, forces, closest approach,
+// history rates, contacts and neighbour builds must be those of the update
+// made over all particles first and the evaluation after it, bit for bit,
+// in 2D and in 3D, on one thread and on two, also where the update moves
+// the particles far enough to need a new neighbour list.
 #include <doctest/doctest.h>
 #ifdef _OPENMP
 #include <omp.h>

@@ -813,8 +813,10 @@ void Scene::update_and_terms(ParticleUpdate update, Forces& f) {
 bool Scene::end_step_and_compute(Forces& f, std::vector<double>& hist_rate, double dt,
                                  ParticleUpdate update) {
   const auto n = static_cast<Eigen::Index>(state.size());
-  const bool fused = update.call && f.fx.size() == n && f.fy.size() == n && f.torque.size() == n &&
-                     (dim_ != 3 || f.fz.size() == n);
+  // On one thread only: with more, the threads' chunks start their forces
+  // right before their pairs (compute), which measured faster.
+  const bool fused = update.call && threads_for(state.size()) == 1 && f.fx.size() == n &&
+                     f.fy.size() == n && f.torque.size() == n && (dim_ != 3 || f.fz.size() == n);
   if (update.call && !fused)
     for_blocks(state.size(),
                [&](std::size_t lo, std::size_t hi, int) { update.call(update.fn, lo, hi); });

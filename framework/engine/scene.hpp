@@ -92,12 +92,14 @@ class Scene {
   // particles fewer than the three calls. Returns end_step's answer.
   //
   // With an update (the integrator's kicks and drift into this state),
-  // that update first, made block by block of the particles in one pass
-  // with the neighbour list's check and the particle and wall terms of the
-  // state it leaves (the forces' first additions, in the order of compute):
-  // each particle's data is then read from memory once for all of them. The
-  // update of particles [lo, hi) may read the forces f of [lo, hi) alone,
-  // which the pass then replaces; the state's time is already the new one.
+  // that update first. On one thread it is made block by block of the
+  // particles in one pass with the neighbour list's check and the particle
+  // and wall terms of the state it leaves (the forces' first additions, in
+  // the order of compute): each particle's data is then read from memory
+  // once for all of them. On more, over the threads' blocks before the
+  // rest. The update of particles [lo, hi) may read the forces f of
+  // [lo, hi) alone, which the pass then replaces; the state's time is
+  // already the new one. The same numbers either way.
   bool end_step_and_compute(Forces& f, std::vector<double>& hist_rate, double dt,
                             ParticleUpdate update = {});
 
