@@ -6,10 +6,14 @@
 #include <spdlog/spdlog.h>
 #include <sys/wait.h>
 #include <unistd.h>
+#ifdef _OPENMP
+#include <omp.h>
+#endif
 
 #include <string>
 #include <vector>
 
+#include "framework/api/state.hpp"
 #include "framework/app/run.hpp"
 #include "framework/config/scenario.hpp"
 
@@ -39,6 +43,50 @@ run:      { t_end: 3e-8, sample_dt: 2e-9, checkpoint_every: 4 }
 
 inline Scenario tiny(const std::vector<std::string>& sets = {}) {
   return parse_scenario(kTiny, "<tiny>", sets);
+}
+
+// tiny()'s overrides for a cell with contacts: 5 um long (about 640 discs:
+// above the 512 from which the loops run in parallel) and sheared at
+// 1e7 s^-1, so that contacts with springs form within 100 steps of 1e-10 s;
+// in 3D about 1760 spheres, with twisting.
+inline std::vector<std::vector<std::string>> contact_cells() {
+  const std::vector<std::string> common{"domain.L=5e-6", "domain.G=1.0e7"};
+  std::vector<std::vector<std::string>> cells{
+      {"interactions.edl.psi0=-0.040"},
+      {"domain.kind=shear_cell_3d", "domain.L=1.6e-6", "domain.H=1.2e-6", "domain.W=1.2e-6",
+       "interactions.twisting={}"}};
+  for (auto& c : cells) c.insert(c.begin(), common.begin(), common.end());
+  return cells;
+}
+
+// fn(threads) with OpenMP's thread count at 1, then at 2 (where OpenMP is
+// built in), restored after.
+template <class Fn>
+void on_one_and_two_threads(Fn&& fn) {
+#ifdef _OPENMP
+  const int saved = omp_get_max_threads();
+  for (const int threads : {1, 2}) {
+    omp_set_num_threads(threads);
+    fn(threads);
+  }
+  omp_set_num_threads(saved);
+#else
+  fn(1);
+#endif
+}
+
+// The forces and torques of a and b equal bit for bit, and with `approach`
+// their closest approach too.
+inline bool same_forces(const Forces& a, const Forces& b, bool approach = false) {
+  const bool forces = (a.fx == b.fx).all() && (a.fy == b.fy).all() &&
+                      (a.torque == b.torque).all() && a.fz.size() == b.fz.size() &&
+                      (a.fz == b.fz).all() && (a.torque_x == b.torque_x).all() &&
+                      (a.torque_y == b.torque_y).all();
+  if (!approach) return forces;
+  return forces && a.approach.r2_free == b.approach.r2_free &&
+         a.approach.r2_contact_min == b.approach.r2_contact_min &&
+         a.approach.r2_contact_max == b.approach.r2_contact_max &&
+         a.approach.wall_gap == b.approach.wall_gap && a.approach.valid == b.approach.valid;
 }
 
 inline RunOptions options(const std::string& dir, bool resume = false, bool overwrite = false) {

@@ -7,9 +7,6 @@
 // in 2D and in 3D, on one thread and on two, also where the update moves
 // the particles far enough to need a new neighbour list.
 #include <doctest/doctest.h>
-#ifdef _OPENMP
-#include <omp.h>
-#endif
 
 #include <string>
 #include <vector>
@@ -24,15 +21,6 @@
 using namespace coagulum;
 
 namespace {
-
-bool same(const Forces& a, const Forces& b) {
-  return (a.fx == b.fx).all() && (a.fy == b.fy).all() && (a.torque == b.torque).all() &&
-         a.fz.size() == b.fz.size() && (a.fz == b.fz).all() && (a.torque_x == b.torque_x).all() &&
-         (a.torque_y == b.torque_y).all() && a.approach.r2_free == b.approach.r2_free &&
-         a.approach.r2_contact_min == b.approach.r2_contact_min &&
-         a.approach.r2_contact_max == b.approach.r2_contact_max &&
-         a.approach.wall_gap == b.approach.wall_gap && a.approach.valid == b.approach.valid;
-}
 
 bool same(const State& a, const State& b) {
   return a.t == b.t && (a.x == b.x).all() && (a.y == b.y).all() && (a.z == b.z).all() &&
@@ -57,27 +45,12 @@ void update(State& s, const Forces& f, double dt, double shift, std::size_t lo, 
 }  // namespace
 
 TEST_CASE("fused update: end_step_and_compute with an update equals the update then the call") {
-  // The cells of tests/test_kinematics_reuse.cpp: contacts with springs
-  // after 100 steps, above the 512 particles from which the loops run in
-  // parallel.
-  const std::vector<std::string> common{"domain.L=5e-6", "domain.G=1.0e7"};
-  const std::vector<std::vector<std::string>> cells{
-      {"interactions.edl.psi0=-0.040"},
-      {"domain.kind=shear_cell_3d", "domain.L=1.6e-6", "domain.H=1.2e-6", "domain.W=1.2e-6",
-       "interactions.twisting={}"}};
-  for (const int threads : {1, 2}) {
-#ifdef _OPENMP
-    const int saved = omp_get_max_threads();
-    omp_set_num_threads(threads);
-#else
-    if (threads > 1) break;
-#endif
-    for (const auto& sets : cells) {
+  // The run tests' small cell with contacts (tests/run_support.hpp).
+  test::on_one_and_two_threads([](int threads) {
+    for (const auto& sets : test::contact_cells()) {
       CAPTURE(threads);
       CAPTURE(sets.size());
-      std::vector<std::string> all = common;
-      all.insert(all.end(), sets.begin(), sets.end());
-      const Scenario sc = test::tiny(all);
+      const Scenario sc = test::tiny(sets);
       // Two scenes run alike to the same state.
       auto fused = Scene::build(compose(sc));
       auto plain = Scene::build(compose(sc));
@@ -96,7 +69,7 @@ TEST_CASE("fused update: end_step_and_compute with an update equals the update t
         std::vector<double> rf(fused->history.size()), rp(plain->history.size());
         fused->compute(fused->state, fused->history.data(), ff, rf.data());
         plain->compute(plain->state, plain->history.data(), fp, rp.data());
-        REQUIRE(same(ff, fp));
+        REQUIRE(test::same_forces(ff, fp, true));
         const auto builds = fused->neighbor_builds();
         REQUIRE(plain->neighbor_builds() == builds);
         fused->state.t += dt;
@@ -108,7 +81,7 @@ TEST_CASE("fused update: end_step_and_compute with an update equals the update t
         update(plain->state, fp, dt, shift, 0, plain->state.size());
         const bool changed_p = plain->end_step_and_compute(fp, rp, dt);
         CHECK(same(fused->state, plain->state));
-        CHECK(same(ff, fp));
+        CHECK(test::same_forces(ff, fp, true));
         CHECK(rf == rp);
         CHECK(changed_f == changed_p);
         CHECK(fused->contacts().size() == plain->contacts().size());
@@ -117,8 +90,5 @@ TEST_CASE("fused update: end_step_and_compute with an update equals the update t
         if (shift > 0) CHECK(fused->neighbor_builds() > builds);
       }
     }
-#ifdef _OPENMP
-    omp_set_num_threads(saved);
-#endif
-  }
+  });
 }

@@ -7,9 +7,6 @@
 // state must not take what end_step found for a pair whose distance alone is
 // unchanged.
 #include <doctest/doctest.h>
-#ifdef _OPENMP
-#include <omp.h>
-#endif
 
 #include <string>
 #include <utility>
@@ -24,40 +21,14 @@
 
 using namespace coagulum;
 
-namespace {
-
-bool same(const Forces& a, const Forces& b) {
-  return (a.fx == b.fx).all() && (a.fy == b.fy).all() && (a.torque == b.torque).all() &&
-         a.fz.size() == b.fz.size() && (a.fz == b.fz).all() && (a.torque_x == b.torque_x).all() &&
-         (a.torque_y == b.torque_y).all();
-}
-
-}  // namespace
-
 TEST_CASE(
     "kinematics reuse: the evaluation after end_step equals one computed anew - bit for bit") {
-  // The run tests' small cell (tests/run_support.hpp) made 5 um long (about
-  // 640 discs: above the 512 from which the pair loop runs in parallel) and
-  // sheared at 1e7 s^-1, so that contacts with springs form within the 100
-  // steps; in 3D about 1760 spheres, with twisting.
-  const std::vector<std::string> common{"domain.L=5e-6", "domain.G=1.0e7"};
-  const std::vector<std::vector<std::string>> cells{
-      {"interactions.edl.psi0=-0.040"},
-      {"domain.kind=shear_cell_3d", "domain.L=1.6e-6", "domain.H=1.2e-6", "domain.W=1.2e-6",
-       "interactions.twisting={}"}};
-  for (const int threads : {1, 2}) {
-#ifdef _OPENMP
-    const int saved = omp_get_max_threads();
-    omp_set_num_threads(threads);
-#else
-    if (threads > 1) break;
-#endif
-    for (const auto& sets : cells) {
+  // The run tests' small cell with contacts (tests/run_support.hpp).
+  test::on_one_and_two_threads([](int threads) {
+    for (const auto& sets : test::contact_cells()) {
       CAPTURE(threads);
       CAPTURE(sets.size());
-      std::vector<std::string> all = common;
-      all.insert(all.end(), sets.begin(), sets.end());
-      const Scenario sc = test::tiny(all);
+      const Scenario sc = test::tiny(sets);
       auto scene = Scene::build(compose(sc));
       auto in = Registry::global().make<Integrator>(sc.integrator_kind, sc.integrator, sc.medium);
       const double dt = 1e-10;
@@ -77,7 +48,7 @@ TEST_CASE(
       Forces anew;
       std::vector<double> rate_anew(scene->history.size(), -1.0);
       scene->compute(scene->state, scene->history.data(), anew, rate_anew.data());
-      CHECK(same(reused, anew));
+      CHECK(test::same_forces(reused, anew));
       CHECK(rate == rate_anew);
       // A contact turned half round about its centre (its two particles'
       // places swapped) after end_step: the same distance, bit for bit, but
@@ -94,11 +65,8 @@ TEST_CASE(
       scene->compute(st, scene->history.data(), turned, rate_turned.data());
       scene->restore_contacts(scene->contacts(), scene->history);  // drops what end_step kept
       scene->compute(st, scene->history.data(), fresh, rate_fresh.data());
-      CHECK(same(turned, fresh));
+      CHECK(test::same_forces(turned, fresh));
       CHECK(rate_turned == rate_fresh);
     }
-#ifdef _OPENMP
-    omp_set_num_threads(saved);
-#endif
-  }
+  });
 }
