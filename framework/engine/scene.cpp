@@ -469,18 +469,14 @@ void Scene::compute(const State& s, const double* hist, Forces& f, double* hist_
   f.fz.resize(n3);
   f.torque_x.resize(n3);
   f.torque_y.resize(n3);
-  const std::array<double*, 6> out{f.fx.data(), f.fy.data(),       f.torque.data(),
-                                   f.fz.data(), f.torque_x.data(), f.torque_y.data()};
-  const int width = dim_ == 3 ? 6 : 3;
   const bool terms_in = terms_in_;
   terms_in_ = false;
   if (threads == 1) {
     // Cleared and given their particle and wall terms block by block, so
     // that the terms find the forces in the cache.
-    constexpr std::size_t kBlock = 2048;
     double gap = terms_in ? terms_gap_ : std::numeric_limits<double>::infinity();
-    for (std::size_t lo = 0; !terms_in && lo < n; lo += kBlock)
-      gap = std::min(gap, start_forces(s, lo, std::min(n, lo + kBlock), f));
+    for (std::size_t lo = 0; !terms_in && lo < n; lo += kTermsBlock)
+      gap = std::min(gap, start_forces(s, lo, std::min(n, lo + kTermsBlock), f));
     f.approach = rows_into(0, rows, f, nullptr);
     f.approach.wall_gap = gap;
     f.approach.valid = true;
@@ -500,6 +496,9 @@ void Scene::compute(const State& s, const double* hist, Forces& f, double* hist_
   const std::vector<std::size_t>& cut = blocks(n, threads);
   const auto team = static_cast<std::size_t>(threads);
   const std::size_t chunks = chunk_cut_.size() - 1;
+  const std::array<double*, 6> out{f.fx.data(), f.fy.data(),       f.torque.data(),
+                                   f.fz.data(), f.torque_x.data(), f.torque_y.data()};
+  const int width = dim_ == 3 ? 6 : 3;
   spills_.resize(chunks);
   for (std::size_t c = 0; c < chunks; ++c) {
     spills_[c].chunk = c;
@@ -781,13 +780,10 @@ void Scene::update_and_terms(ParticleUpdate update, Forces& f) {
       pairs && (dim_ == 3 ? neighbors3_.comparable(t, n) : neighbors_.comparable(t, n));
   thread_part_.assign(team, 0.0);
   thread_gap_.assign(team, std::numeric_limits<double>::infinity());
-  // Blocks small enough that a block's data stays in the core's cache
-  // from the update to the terms.
-  constexpr std::size_t kBlock = 2048;
   for_blocks(n, [&](std::size_t lo, std::size_t hi, int k) {
     double m2 = 0, gap = std::numeric_limits<double>::infinity();
-    for (std::size_t b = lo; b < hi; b += kBlock) {
-      const std::size_t e = std::min(hi, b + kBlock);
+    for (std::size_t b = lo; b < hi; b += kTermsBlock) {
+      const std::size_t e = std::min(hi, b + kTermsBlock);
       update.call(update.fn, b, e);
       if (measured) {
         const double d2 = dim_ == 3

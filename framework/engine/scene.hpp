@@ -264,6 +264,10 @@ class Scene {
   double particle_forces(const State& s, std::size_t begin, std::size_t end, Forces& f) const;
   // The forces on particles [begin, end) cleared, then particle_forces.
   double start_forces(const State& s, std::size_t begin, std::size_t end, Forces& f) const;
+  // The particles a serial pass starts the forces of at a time (and with
+  // an update, updates first): few enough that their data stays in the
+  // core's cache from one to the next.
+  static constexpr std::size_t kTermsBlock = 2048;
   // The neighbour list for state s, with pair_slot_ matching it; with m2,
   // the state's largest squared displacement from the list's build, found
   // by the caller (displacement2 over every particle).
