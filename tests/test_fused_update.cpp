@@ -30,14 +30,15 @@ bool same(const State& a, const State& b) {
 }
 
 // A kick by the forces f of [lo, hi) and a drift, plus a shift along x of
-// `shift` (m) that the flow does not make.
-void update(State& s, const Forces& f, double dt, double shift, std::size_t lo, std::size_t hi) {
+// `shift` (m) that the flow does not make, of the particles from `from` on.
+void update(State& s, const Forces& f, double dt, double shift, std::size_t from, std::size_t lo,
+            std::size_t hi) {
   const double c = dt / 1e-16;
   for (std::size_t i = lo; i < hi; ++i) {
     s.vx[i] += c * f.fx[i];
     s.vy[i] += c * f.fy[i];
     s.omega[i] += 1e3 * c * f.torque[i];
-    s.x[i] += dt * s.vx[i] + shift;
+    s.x[i] += dt * s.vx[i] + (i >= from ? shift : 0.0);
     s.y[i] += dt * s.vy[i];
   }
 }
@@ -45,50 +46,61 @@ void update(State& s, const Forces& f, double dt, double shift, std::size_t lo, 
 }  // namespace
 
 TEST_CASE("fused update: end_step_and_compute with an update equals the update then the call") {
-  // The run tests' small cell with contacts (tests/run_support.hpp).
+  // The run tests' small cell with contacts (tests/run_support.hpp); on one
+  // thread also with the pipelined pass in blocks of 128 rows (which large
+  // scenes take), whose pairs then reach into later blocks.
   test::on_one_and_two_threads([](int threads) {
-    for (const auto& sets : test::contact_cells()) {
-      CAPTURE(threads);
-      CAPTURE(sets.size());
-      const Scenario sc = test::tiny(sets);
-      // Two scenes run alike to the same state.
-      auto fused = Scene::build(compose(sc));
-      auto plain = Scene::build(compose(sc));
-      const double dt = 1e-10;
-      for (Scene* scene : {fused.get(), plain.get()}) {
-        auto in = Registry::global().make<Integrator>(sc.integrator_kind, sc.integrator, sc.medium);
-        for (int k = 1; k <= 100; ++k) in->advance_to(*scene, k * dt);
+    for (const auto& sets : test::contact_cells())
+      for (const std::size_t rows : {std::size_t{0}, std::size_t{128}}) {
+        CAPTURE(threads);
+        CAPTURE(sets.size());
+        CAPTURE(rows);
+        const Scenario sc = test::tiny(sets);
+        // Two scenes run alike to the same state.
+        auto fused = Scene::build(compose(sc));
+        auto plain = Scene::build(compose(sc));
+        const double dt = 1e-10;
+        for (Scene* scene : {fused.get(), plain.get()}) {
+          auto in =
+              Registry::global().make<Integrator>(sc.integrator_kind, sc.integrator, sc.medium);
+          for (int k = 1; k <= 100; ++k) in->advance_to(*scene, k * dt);
+        }
+        REQUIRE(same(fused->state, plain->state));
+        REQUIRE(fused->contacts().size() > 10);
+        if (rows > 0) fused->pipeline_blocks(0, rows);
+        // A step within the skin, then one that moves every particle by a
+        // particle radius, then one that moves the last 20 alone: the list
+        // must be built anew.
+        const std::size_t n = fused->state.size();
+        for (const auto& [shift, from] :
+             {std::pair{0.0, std::size_t{0}}, std::pair{sc.medium.R_p, std::size_t{0}},
+              std::pair{sc.medium.R_p, n - 20}}) {
+          CAPTURE(shift);
+          CAPTURE(from);
+          Forces ff, fp;
+          std::vector<double> rf(fused->history.size()), rp(plain->history.size());
+          fused->compute(fused->state, fused->history.data(), ff, rf.data());
+          plain->compute(plain->state, plain->history.data(), fp, rp.data());
+          REQUIRE(test::same_forces(ff, fp, true));
+          const auto builds = fused->neighbor_builds();
+          REQUIRE(plain->neighbor_builds() == builds);
+          fused->state.t += dt;
+          plain->state.t += dt;
+          const auto kick = [&](std::size_t lo, std::size_t hi) {
+            update(fused->state, ff, dt, shift, from, lo, hi);
+          };
+          const bool changed_f = fused->end_step_and_compute(ff, rf, dt, ParticleUpdate::of(kick));
+          update(plain->state, fp, dt, shift, from, 0, plain->state.size());
+          const bool changed_p = plain->end_step_and_compute(fp, rp, dt);
+          CHECK(same(fused->state, plain->state));
+          CHECK(test::same_forces(ff, fp, true));
+          CHECK(rf == rp);
+          CHECK(changed_f == changed_p);
+          CHECK(fused->contacts().size() == plain->contacts().size());
+          CHECK(fused->history == plain->history);
+          CHECK(fused->neighbor_builds() == plain->neighbor_builds());
+          if (shift > 0) CHECK(fused->neighbor_builds() > builds);
+        }
       }
-      REQUIRE(same(fused->state, plain->state));
-      REQUIRE(fused->contacts().size() > 10);
-      // A step within the skin, then one that moves every particle by a
-      // particle radius: the list must be built anew.
-      for (const double shift : {0.0, sc.medium.R_p}) {
-        CAPTURE(shift);
-        Forces ff, fp;
-        std::vector<double> rf(fused->history.size()), rp(plain->history.size());
-        fused->compute(fused->state, fused->history.data(), ff, rf.data());
-        plain->compute(plain->state, plain->history.data(), fp, rp.data());
-        REQUIRE(test::same_forces(ff, fp, true));
-        const auto builds = fused->neighbor_builds();
-        REQUIRE(plain->neighbor_builds() == builds);
-        fused->state.t += dt;
-        plain->state.t += dt;
-        const auto kick = [&](std::size_t lo, std::size_t hi) {
-          update(fused->state, ff, dt, shift, lo, hi);
-        };
-        const bool changed_f = fused->end_step_and_compute(ff, rf, dt, ParticleUpdate::of(kick));
-        update(plain->state, fp, dt, shift, 0, plain->state.size());
-        const bool changed_p = plain->end_step_and_compute(fp, rp, dt);
-        CHECK(same(fused->state, plain->state));
-        CHECK(test::same_forces(ff, fp, true));
-        CHECK(rf == rp);
-        CHECK(changed_f == changed_p);
-        CHECK(fused->contacts().size() == plain->contacts().size());
-        CHECK(fused->history == plain->history);
-        CHECK(fused->neighbor_builds() == plain->neighbor_builds());
-        if (shift > 0) CHECK(fused->neighbor_builds() > builds);
-      }
-    }
   });
 }

@@ -768,7 +768,14 @@ double Scene::contact_rate2(double h) const {
   return w2;
 }
 
-bool Scene::end_step() { return dim_ == 3 ? end_step_d<3>() : end_step_d<2>(); }
+bool Scene::end_step() {
+  // One pass over every near entry.
+  const auto whole = [](auto& part, std::size_t n_near) {
+    part(0, n_near);
+    return true;
+  };
+  return dim_ == 3 ? end_step_d<3>(whole) : end_step_d<2>(whole);
+}
 
 void Scene::update_and_terms(ParticleUpdate update, Forces& f) {
   const std::size_t n = state.size();
@@ -806,6 +813,101 @@ void Scene::update_and_terms(ParticleUpdate update, Forces& f) {
   terms_in_ = true;
 }
 
+bool Scene::pipelined() const {
+  if (!has_pair_terms()) return false;
+  const std::size_t n = state.size();
+  auto ready = [&](const auto& nl) {
+    return nl.comparable(state.t, n) && nl.rows() == n && slots_build_ == nl.builds() &&
+           !nl.beyond_skin(state.t, 0.0);
+  };
+  return dim_ == 3 ? ready(neighbors3_) : ready(neighbors_);
+}
+
+template <int D>
+bool Scene::pipelined_step(Forces& f, std::vector<double>& hist_rate, ParticleUpdate update,
+                           bool& changed) {
+  const NeighborList<D>& nl = list<D>();
+  const std::size_t n = state.size(), rows = std::min(n, nl.rows());
+  const double t = state.t;
+  const auto H = static_cast<std::size_t>(history_size_);
+  typename NeighborList<D>::Points p;
+  p[0] = state.x.data();
+  p[1] = state.y.data();
+  if constexpr (D == 3) p[2] = state.z.data();
+  // How far each block of rows reaches: one past its highest second
+  // particle, from the list's rows (each ascending).
+  const std::size_t block = n < pipeline_from_ ? std::max<std::size_t>(rows, 1) : pipeline_rows_;
+  if (block < rows && reach_build_ != nl.builds()) {
+    reach_build_ = nl.builds();
+    block_reach_.assign((rows + block - 1) / block, 0);
+    for (std::size_t i = 0; i < rows; ++i) {
+      std::uint32_t& r = block_reach_[i / block];
+      if (nl.end(i) != nl.begin(i)) r = std::max(r, nl.end(i)[-1] + 1);
+    }
+  }
+  double m2 = 0, gap = std::numeric_limits<double>::infinity();
+  std::size_t updated = 0;
+  const std::size_t chunk = std::min(kTermsBlock, block);
+  auto update_to = [&](std::size_t need) {
+    while (updated < need) {
+      const std::size_t e = std::min(n, updated + chunk);
+      update.call(update.fn, updated, e);
+      m2 = std::max(m2, nl.displacement2(t, p, updated, e));
+      gap = std::min(gap, start_forces(state, updated, e, f));
+      updated = e;
+    }
+  };
+  Approach a;
+  rate_next_.clear();
+  // Block by block of rows: the particles they reach updated (and their
+  // forces started), the list checked against them, the contacts of the
+  // block's near entries made (part), then the block's pairs summed with
+  // the new contacts' history. Stops where the list is found stale.
+  auto blocks = [&](auto& part) {
+    const std::array<std::uint32_t, 2>* const near_ij = nl.near_pairs().data();
+    const std::size_t n_near = nl.near_pairs().size();
+    std::size_t e0 = 0;
+    for (std::size_t b = 0; b < rows; b += block) {
+      const std::size_t e = std::min(rows, b + block);
+      update_to(e < rows ? std::max<std::size_t>(e, block_reach_[b / block]) : n);
+      if (nl.beyond_skin(t, m2)) return false;
+      std::size_t e1 = e0;
+      while (e1 < n_near && near_ij[e1][0] < e) ++e1;
+      part(e0, e1);
+      e0 = e1;
+      rate_next_.resize(next_contacts_.size() * H);
+      a.merge(pair_rows<D>(state, b, e, next_history_.data(), rate_next_.data(), f, nullptr));
+    }
+    update_to(n);
+    return !nl.beyond_skin(t, m2);
+  };
+  bool done;
+  if (profile_->contact()) {
+    neighbors_checked_ = kinematics_current_ = true;
+    changed = end_step_d<D>([&](auto& part, std::size_t) { return done = blocks(part); });
+  } else {
+    auto none = [](std::size_t, std::size_t) {};
+    next_contacts_.clear();
+    changed = false;
+    done = blocks(none);
+  }
+  if (!done) {
+    // Stale: the rest updated and the list built anew by the caller's
+    // passes, which start the forces again.
+    update_to(n);
+    neighbors_checked_ = false;
+    ensure_neighbors(state, &m2);
+    neighbors_checked_ = true;
+    return false;
+  }
+  ++rhs_evaluations_;
+  std::swap(hist_rate, rate_next_);
+  a.wall_gap = gap;
+  a.valid = true;
+  f.approach = a;
+  return true;
+}
+
 bool Scene::end_step_and_compute(Forces& f, std::vector<double>& hist_rate, double dt,
                                  ParticleUpdate update) {
   const auto n = static_cast<Eigen::Index>(state.size());
@@ -816,12 +918,6 @@ bool Scene::end_step_and_compute(Forces& f, std::vector<double>& hist_rate, doub
   if (update.call && !fused)
     for_blocks(state.size(),
                [&](std::size_t lo, std::size_t hi, int) { update.call(update.fn, lo, hi); });
-  try {
-    if (fused) update_and_terms(update, f);
-  } catch (...) {
-    neighbors_checked_ = terms_in_ = false;
-    throw;
-  }
   if (hist_rate.size() == history.size() && profile_->contact()) {
     advance_rate_ = hist_rate.data();
     advance_dt_ = dt;
@@ -829,7 +925,26 @@ bool Scene::end_step_and_compute(Forces& f, std::vector<double>& hist_rate, doub
     for (std::size_t k = 0; k < std::min(history.size(), hist_rate.size()); ++k)
       history[k] += dt * hist_rate[k];
   }
-  bool changed;
+  bool changed = false;
+  try {
+    if (fused && pipelined()) {
+      const bool done = dim_ == 3 ? pipelined_step<3>(f, hist_rate, update, changed)
+                                  : pipelined_step<2>(f, hist_rate, update, changed);
+      advance_rate_ = nullptr;
+      kinematics_current_ = terms_in_ = false;
+      if (done) {
+        neighbors_checked_ = false;
+        return changed;
+      }
+    } else if (fused) {
+      update_and_terms(update, f);
+    }
+  } catch (...) {
+    advance_rate_ = nullptr;
+    neighbors_checked_ = terms_in_ = kinematics_current_ = false;
+    throw;
+  }
+  if (hist_rate.size() == history.size() && profile_->contact()) advance_rate_ = hist_rate.data();
   try {
     changed = end_step();
   } catch (...) {
@@ -852,8 +967,8 @@ bool Scene::end_step_and_compute(Forces& f, std::vector<double>& hist_rate, doub
   return changed;
 }
 
-template <int D>
-bool Scene::end_step_d() {
+template <int D, class Serial>
+bool Scene::end_step_d(Serial&& serial) {
   const ContactModel* cm = profile_->contact();
   if (!cm) return false;
   ensure_neighbors(state);
@@ -995,12 +1110,21 @@ bool Scene::end_step_d() {
     return changed;
   };
   if (threads == 1) {
-    const std::size_t total = mark(0, n_near);
-    now.resize(total);
-    hist.resize(total * H);
-    kin_cache<D>(*this).resize(H > 0 ? total : 0);
-    contact_at_.resize(H > 0 ? total : 0);
-    any_changed = fill(0, n_near, 0);
+    // The near entries [lo, hi) after those before them, in the calls the
+    // serial pass makes (one over them all, or the pipelined pass's one
+    // per block of rows); it may stop before the last (returns false), and
+    // nothing of the scene's contacts has changed then.
+    std::size_t made = 0;
+    auto part = [&](std::size_t lo, std::size_t hi) {
+      const std::size_t total = made + mark(lo, hi);
+      now.resize(total);
+      hist.resize(total * H);
+      kin_cache<D>(*this).resize(H > 0 ? total : 0);
+      contact_at_.resize(H > 0 ? total : 0);
+      any_changed |= fill(lo, hi, made);
+      made = total;
+    };
+    if (!serial(part, n_near)) return false;
   } else {
     const std::vector<std::size_t>& cut = blocks(state.size(), threads);
     std::vector<int>& changed_by = end_step_changed_;

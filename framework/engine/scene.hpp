@@ -1,4 +1,5 @@
 #pragma once
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <memory>
@@ -140,6 +141,13 @@ class Scene {
     });
     return threads;
   }
+  // The pipelined pass (end_step_and_compute on one thread) in blocks of
+  // `rows` rows from `from` particles on: for tests of its blocks.
+  void pipeline_blocks(std::size_t from, std::size_t rows) {
+    pipeline_from_ = from;
+    pipeline_rows_ = std::max<std::size_t>(rows, 1);
+    reach_build_ = ~std::uint64_t{0};
+  }
   // The threads the parallel passes run on (threads of them, kept between
   // calls while the number stays the same).
   Team& team(int threads) const;
@@ -250,8 +258,11 @@ class Scene {
   template <int D>
   Approach pair_rows(const State& s, std::size_t begin, std::size_t end, const double* hist,
                      double* hist_rate, Forces& f, Spill* spill) const;
-  template <int D>
-  bool end_step_d();
+  // end_step in D dimensions; on one thread over the near entries as
+  // serial(part, n_near) has part(lo, hi) make them, in order (false: it
+  // stopped, and the contacts are left as they were).
+  template <int D, class Serial>
+  bool end_step_d(Serial&& serial);
   template <int D>
   NeighborList<D>& list() const {
     if constexpr (D == 3)
@@ -268,12 +279,36 @@ class Scene {
   // an update, updates first): few enough that their data stays in the
   // core's cache from one to the next.
   static constexpr std::size_t kTermsBlock = 2048;
+  // pipelined_step's blocks of rows: from pipeline_from_ particles on
+  // (2^18: where their data outgrow the caches) pipeline_rows_ rows each,
+  // below one of them all (the passes one after another, which measured
+  // faster there).
+  std::size_t pipeline_from_ = std::size_t{1} << 18, pipeline_rows_ = 4096;
   // The neighbour list for state s, with pair_slot_ matching it; with m2,
   // the state's largest squared displacement from the list's build, found
   // by the caller (displacement2 over every particle).
   void ensure_neighbors(const State& s, const double* m2 = nullptr) const;
   // end_step_and_compute's pass with an update (see there), into f.
   void update_and_terms(ParticleUpdate update, Forces& f);
+  // end_step_and_compute's pass with an update on one thread where the
+  // neighbour list is that of the state before it and may hold (pipelined):
+  // the update, the list's check, the particle and wall terms, end_step
+  // and the pairs of compute, block by block of kTermsBlock rows, each
+  // block's pairs right after the particles they reach are updated: the
+  // data of a particle is then read from memory once for all of them. The
+  // same numbers as the passes one after another. Returns false where the
+  // list is stale after the update: then the update is complete, the list
+  // built anew, and end_step and compute remain to be made (neither has
+  // changed the contacts or history); changed is end_step's answer.
+  bool pipelined() const;
+  template <int D>
+  bool pipelined_step(Forces& f, std::vector<double>& hist_rate, ParticleUpdate update,
+                      bool& changed);
+  // pipelined_step's: the history rates it makes, and per block of rows
+  // one past the highest particle they reach, for the list build reach_build_.
+  std::vector<double> rate_next_;
+  std::vector<std::uint32_t> block_reach_;
+  std::uint64_t reach_build_ = ~std::uint64_t{0};
   // Set by update_and_terms until compute has run: the forces hold the
   // particle and wall terms of the state, whose least wall gap is terms_gap_.
   mutable bool terms_in_ = false;
