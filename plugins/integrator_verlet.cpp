@@ -310,7 +310,9 @@ class Verlet final : public Integrator {
     // The first half, every component of a particle in one pass (the flow
     // along x at the old y; in 3D it has no z component and rotates about z
     // alone), with the particle's normals of the step; vp component-major.
-    scene.for_blocks(n, [&](std::size_t lo, std::size_t hi, int) {
+    // Made in the scene's pass that checks the neighbour list and starts
+    // the new forces (end_step_and_compute).
+    const auto first = [&](std::size_t lo, std::size_t hi) {
       if constexpr (!Thermal) {
         // Without noise one component per loop (x first: its flow is that
         // at the old y), the same numbers in loops the compiler vectorises.
@@ -350,9 +352,9 @@ class Verlet final : public Integrator {
           ro.first(wy[i], tqy[i], xi[5], vp[5 * n + i]);
         }
       }
-    });
+    };
     s.t = t_new;
-    scene.end_step_and_compute(f_, rate_, dt);
+    scene.end_step_and_compute(f_, rate_, dt, ParticleUpdate::of(first));
     fx = f_.fx.data();
     fy = f_.fy.data();
     tq = f_.torque.data();
