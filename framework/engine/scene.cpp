@@ -777,7 +777,7 @@ bool Scene::end_step() {
   return dim_ == 3 ? end_step_d<3>(whole) : end_step_d<2>(whole);
 }
 
-void Scene::update_and_terms(ParticleUpdate update, Forces& f) {
+void Scene::update_and_terms(ParticleUpdate update, Forces& f, bool terms) {
   const std::size_t n = state.size();
   const int threads = threads_for(n);
   const auto team = static_cast<std::size_t>(threads);
@@ -799,7 +799,7 @@ void Scene::update_and_terms(ParticleUpdate update, Forces& f) {
                               : neighbors_.displacement2(t, {state.x.data(), state.y.data()}, b, e);
         m2 = std::max(m2, d2);
       }
-      gap = std::min(gap, start_forces(state, b, e, f));
+      if (terms) gap = std::min(gap, start_forces(state, b, e, f));
     }
     thread_part_[static_cast<std::size_t>(k)] = m2;
     thread_gap_[static_cast<std::size_t>(k)] = gap;
@@ -810,7 +810,7 @@ void Scene::update_and_terms(ParticleUpdate update, Forces& f) {
     ensure_neighbors(state, &m2);
     neighbors_checked_ = true;
   }
-  terms_in_ = true;
+  terms_in_ = terms;
 }
 
 bool Scene::pipelined() const {
@@ -915,9 +915,6 @@ bool Scene::end_step_and_compute(Forces& f, std::vector<double>& hist_rate, doub
   // right before their pairs (compute), which measured faster.
   const bool fused = update.call && threads_for(state.size()) == 1 && f.fx.size() == n &&
                      f.fy.size() == n && f.torque.size() == n && (dim_ != 3 || f.fz.size() == n);
-  if (update.call && !fused)
-    for_blocks(state.size(),
-               [&](std::size_t lo, std::size_t hi, int) { update.call(update.fn, lo, hi); });
   if (hist_rate.size() == history.size() && profile_->contact()) {
     advance_rate_ = hist_rate.data();
     advance_dt_ = dt;
@@ -936,8 +933,8 @@ bool Scene::end_step_and_compute(Forces& f, std::vector<double>& hist_rate, doub
         neighbors_checked_ = false;
         return changed;
       }
-    } else if (fused) {
-      update_and_terms(update, f);
+    } else if (update.call) {
+      update_and_terms(update, f, fused);
     }
   } catch (...) {
     advance_rate_ = nullptr;

@@ -97,10 +97,10 @@ class Scene {
   // particles in one pass with the neighbour list's check and the particle
   // and wall terms of the state it leaves (the forces' first additions, in
   // the order of compute): each particle's data is then read from memory
-  // once for all of them. On more, over the threads' blocks before the
-  // rest. The update of particles [lo, hi) may read the forces f of
-  // [lo, hi) alone, which the pass then replaces; the state's time is
-  // already the new one. The same numbers either way.
+  // once for all of them. On more, the update and the list's check over
+  // the threads' blocks in one pass before the rest. The update of particles [lo, hi) may read the
+  // forces f of [lo, hi) alone, which the pass then replaces; the state's time is already the new
+  // one. The same numbers either way.
   bool end_step_and_compute(Forces& f, std::vector<double>& hist_rate, double dt,
                             ParticleUpdate update = {});
 
@@ -288,8 +288,11 @@ class Scene {
   // the state's largest squared displacement from the list's build, found
   // by the caller (displacement2 over every particle).
   void ensure_neighbors(const State& s, const double* m2 = nullptr) const;
-  // end_step_and_compute's pass with an update (see there), into f.
-  void update_and_terms(ParticleUpdate update, Forces& f);
+  // end_step_and_compute's pass with an update (see there), into f: the
+  // update and the neighbour list's check, with `terms` the particle and
+  // wall terms too (on one thread; on more the threads' chunks start their
+  // forces right before their pairs, which measured faster).
+  void update_and_terms(ParticleUpdate update, Forces& f, bool terms);
   // end_step_and_compute's pass with an update on one thread where the
   // neighbour list is that of the state before it and may hold (pipelined):
   // the update, the list's check, the particle and wall terms, end_step
