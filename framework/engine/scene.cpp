@@ -997,11 +997,14 @@ bool Scene::end_step_d(Serial&& serial) {
   int any_changed = 0;
   // The 3D box at this state's time, taken once (its Lees-Edwards offset).
   [[maybe_unused]] const Box3 b3 = box3_at(state.t);
+  // The separations of the entries [lo, hi) in contact go to near_sep_
+  // from lo on, one after the other (fill reads them in the same order):
+  // few lines of it are written.
   auto mark = [&](std::size_t lo, std::size_t hi) {
     std::size_t c = 0;
     for (std::size_t e = lo; e < hi; ++e) {
       const std::size_t i = near_ij[e][0], j = near_ij[e][1];
-      NearSeparation& q = near_sep_[e];  // the pair loop's separation and test
+      NearSeparation q;  // the pair loop's separation and test
       if constexpr (D == 2) {
         separation(state, i, j, q.d[0], q.d[1]);
         q.d[2] = 0;
@@ -1016,6 +1019,7 @@ bool Scene::end_step_d(Serial&& serial) {
       }
       const bool in = q.r2 < r2_hx_;
       in_contact_[e] = in;
+      near_sep_[lo + c] = q;
       c += in;
     }
     return c;
@@ -1027,6 +1031,7 @@ bool Scene::end_step_d(Serial&& serial) {
   auto fill = [&](std::size_t lo, std::size_t hi, std::size_t k) {
     int changed = 0;
     const std::size_t k0 = k;
+    std::size_t sep = lo;  // the next contact's separation in near_sep_
     for (std::size_t e = lo; e < hi; ++e) {
       std::int32_t& slot = pair_slot_[near[e]];
       if (!in_contact_[e]) {
@@ -1052,7 +1057,7 @@ bool Scene::end_step_d(Serial&& serial) {
       if (H > 0) {
         // The distance and normal as the pair loop takes them (d times
         // 1/r), so that the pair loop at this state can reuse them.
-        const NearSeparation& q = near_sep_[e];
+        const NearSeparation& q = near_sep_[sep];
         ContactAt& at = contact_at_[k];
         for (int a = 0; a < 3; ++a) at.d[a] = q.d[a];
         at.r = std::sqrt(q.r2);
@@ -1061,6 +1066,7 @@ bool Scene::end_step_d(Serial&& serial) {
         at.g = cm->geometry(at.r - R2);
       }
       now[k] = c;
+      ++sep;
       slot = static_cast<std::int32_t>(k);
       ++k;
     }

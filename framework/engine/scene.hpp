@@ -353,7 +353,8 @@ class Scene {
   std::vector<Contact> next_contacts_;
   std::vector<double> next_history_;
   std::vector<char> in_contact_;  // per near entry
-  // Per near entry: the separation and its square, as end_step found them.
+  // The separations and their squares end_step found for the near entries
+  // in contact: those of a range of entries [lo, hi) from lo on.
   struct NearSeparation {
     double d[3];
     double r2;
