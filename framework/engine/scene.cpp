@@ -1115,8 +1115,9 @@ bool Scene::end_step_d(Serial&& serial) {
   if (threads == 1) {
     // The near entries [lo, hi) after those before them, in the calls the
     // serial pass makes (one over them all, or the pipelined pass's one
-    // per block of rows); it may stop before the last (returns false), and
-    // nothing of the scene's contacts has changed then.
+    // per block of rows); it may stop before the last (returns false):
+    // then the contacts and history are as they were (the entries' slots
+    // are remapped by the list's build that follows).
     std::size_t made = 0;
     auto part = [&](std::size_t lo, std::size_t hi) {
       const std::size_t total = made + mark(lo, hi);
