@@ -777,6 +777,23 @@ bool Scene::end_step() {
   return dim_ == 3 ? end_step_d<3>(whole) : end_step_d<2>(whole);
 }
 
+void Scene::update_range(ParticleUpdate update, Forces& f, std::size_t lo, std::size_t hi,
+                         std::size_t chunk, bool measured, bool terms, double& m2, double& gap) {
+  const double t = state.t;
+  for (std::size_t b = lo; b < hi; b += chunk) {
+    const std::size_t e = std::min(hi, b + chunk);
+    update.call(update.fn, b, e);
+    if (measured) {
+      const double d2 =
+          dim_ == 3
+              ? neighbors3_.displacement2(t, {state.x.data(), state.y.data(), state.z.data()}, b, e)
+              : neighbors_.displacement2(t, {state.x.data(), state.y.data()}, b, e);
+      m2 = std::max(m2, d2);
+    }
+    if (terms) gap = std::min(gap, start_forces(state, b, e, f));
+  }
+}
+
 void Scene::update_and_terms(ParticleUpdate update, Forces& f, bool terms) {
   const std::size_t n = state.size();
   const int threads = threads_for(n);
@@ -789,18 +806,7 @@ void Scene::update_and_terms(ParticleUpdate update, Forces& f, bool terms) {
   thread_gap_.assign(team, std::numeric_limits<double>::infinity());
   for_blocks(n, [&](std::size_t lo, std::size_t hi, int k) {
     double m2 = 0, gap = std::numeric_limits<double>::infinity();
-    for (std::size_t b = lo; b < hi; b += kTermsBlock) {
-      const std::size_t e = std::min(hi, b + kTermsBlock);
-      update.call(update.fn, b, e);
-      if (measured) {
-        const double d2 = dim_ == 3
-                              ? neighbors3_.displacement2(
-                                    t, {state.x.data(), state.y.data(), state.z.data()}, b, e)
-                              : neighbors_.displacement2(t, {state.x.data(), state.y.data()}, b, e);
-        m2 = std::max(m2, d2);
-      }
-      if (terms) gap = std::min(gap, start_forces(state, b, e, f));
-    }
+    update_range(update, f, lo, hi, kTermsBlock, measured, terms, m2, gap);
     thread_part_[static_cast<std::size_t>(k)] = m2;
     thread_gap_[static_cast<std::size_t>(k)] = gap;
   });
@@ -827,13 +833,9 @@ template <int D>
 bool Scene::pipelined_step(Forces& f, std::vector<double>& hist_rate, ParticleUpdate update,
                            bool& changed) {
   const NeighborList<D>& nl = list<D>();
-  const std::size_t n = state.size(), rows = std::min(n, nl.rows());
+  const std::size_t n = state.size(), rows = nl.rows();  // pipelined(): rows == n
   const double t = state.t;
   const auto H = static_cast<std::size_t>(history_size_);
-  typename NeighborList<D>::Points p;
-  p[0] = state.x.data();
-  p[1] = state.y.data();
-  if constexpr (D == 3) p[2] = state.z.data();
   // How far each block of rows reaches: one past its highest second
   // particle, from the list's rows (each ascending).
   const std::size_t block = n < pipeline_from_ ? std::max<std::size_t>(rows, 1) : pipeline_rows_;
@@ -849,13 +851,10 @@ bool Scene::pipelined_step(Forces& f, std::vector<double>& hist_rate, ParticleUp
   std::size_t updated = 0;
   const std::size_t chunk = std::min(kTermsBlock, block);
   auto update_to = [&](std::size_t need) {
-    while (updated < need) {
-      const std::size_t e = std::min(n, updated + chunk);
-      update.call(update.fn, updated, e);
-      m2 = std::max(m2, nl.displacement2(t, p, updated, e));
-      gap = std::min(gap, start_forces(state, updated, e, f));
-      updated = e;
-    }
+    if (updated >= need) return;
+    const std::size_t e = std::min(n, updated + (need - updated + chunk - 1) / chunk * chunk);
+    update_range(update, f, updated, e, chunk, true, true, m2, gap);
+    updated = e;
   };
   Approach a;
   rate_next_.clear();
@@ -927,9 +926,9 @@ bool Scene::end_step_and_compute(Forces& f, std::vector<double>& hist_rate, doub
     if (fused && pipelined()) {
       const bool done = dim_ == 3 ? pipelined_step<3>(f, hist_rate, update, changed)
                                   : pipelined_step<2>(f, hist_rate, update, changed);
-      advance_rate_ = nullptr;
       kinematics_current_ = terms_in_ = false;
       if (done) {
+        advance_rate_ = nullptr;
         neighbors_checked_ = false;
         return changed;
       }
@@ -941,7 +940,6 @@ bool Scene::end_step_and_compute(Forces& f, std::vector<double>& hist_rate, doub
     neighbors_checked_ = terms_in_ = kinematics_current_ = false;
     throw;
   }
-  if (hist_rate.size() == history.size() && profile_->contact()) advance_rate_ = hist_rate.data();
   try {
     changed = end_step();
   } catch (...) {

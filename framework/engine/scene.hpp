@@ -98,9 +98,10 @@ class Scene {
   // and wall terms of the state it leaves (the forces' first additions, in
   // the order of compute): each particle's data is then read from memory
   // once for all of them. On more, the update and the list's check over
-  // the threads' blocks in one pass before the rest. The update of particles [lo, hi) may read the
-  // forces f of [lo, hi) alone, which the pass then replaces; the state's time is already the new
-  // one. The same numbers either way.
+  // the threads' blocks in one pass before the rest. The update of
+  // particles [lo, hi) may read the forces f of [lo, hi) alone, which the
+  // pass then replaces; the state's time is already the new one. The same
+  // numbers either way.
   bool end_step_and_compute(Forces& f, std::vector<double>& hist_rate, double dt,
                             ParticleUpdate update = {});
 
@@ -293,10 +294,16 @@ class Scene {
   // wall terms too (on one thread; on more the threads' chunks start their
   // forces right before their pairs, which measured faster).
   void update_and_terms(ParticleUpdate update, Forces& f, bool terms);
-  // end_step_and_compute's pass with an update on one thread where the
-  // neighbour list is that of the state before it and may hold (pipelined):
-  // the update, the list's check, the particle and wall terms, end_step
-  // and the pairs of compute, block by block of kTermsBlock rows, each
+  // The update of particles [lo, hi), chunk of them at a time, each chunk
+  // then measured against the neighbour list (with `measured`: into m2)
+  // and its forces started (with `terms`: the least wall gap into gap).
+  void update_range(ParticleUpdate update, Forces& f, std::size_t lo, std::size_t hi,
+                    std::size_t chunk, bool measured, bool terms, double& m2, double& gap);
+  // Whether end_step_and_compute's pass with an update on one thread can
+  // be pipelined: the neighbour list is that of the state before it and
+  // may hold. pipelined_step makes it: the update, the list's check, the
+  // particle and wall terms, end_step and the pairs of compute, block by
+  // block of pipeline_rows_ rows, each
   // block's pairs right after the particles they reach are updated: the
   // data of a particle is then read from memory once for all of them. The
   // same numbers as the passes one after another. Returns false where the
