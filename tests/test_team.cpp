@@ -2,7 +2,8 @@
 // every thread takes its task once, the caller being thread 0; a barrier
 // holds every thread until all have reached it, round after round; a worker
 // asleep after a long pause wakes for the next task; an exception in any
-// thread reaches the caller and leaves the team usable.
+// thread reaches the caller and leaves the team usable; a barrier outside a
+// task of its team is refused.
 #include <doctest/doctest.h>
 #include <sched.h>
 
@@ -116,4 +117,22 @@ TEST_CASE("team: a task that runs the same team again is refused") {
     }
   });
   CHECK(refused);
+}
+
+TEST_CASE("team: a barrier outside a task of the team is refused") {
+  Team team(2), other(2);
+  CHECK_THROWS_AS(team.barrier(), Error);
+  // Within a task of another team: refused on every thread, the others not held.
+  std::atomic<int> refused{0};
+  other.run([&](int) {
+    try {
+      team.barrier();
+    } catch (const Error&) {
+      ++refused;
+    }
+  });
+  CHECK(refused.load() == 2);
+  // A single thread has nothing to wait for.
+  Team one(1);
+  CHECK_NOTHROW(one.barrier());
 }

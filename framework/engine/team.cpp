@@ -42,6 +42,29 @@ int usable_cores() {
   return CPU_COUNT(&set);
 }
 
+// The team and index of the task this thread runs (barrier()).
+thread_local const Team* tl_team = nullptr;
+thread_local int tl_index = 0;
+
+// Runs task k of team t with the thread's team and index set for barrier(),
+// restored after it (a task may run another team's tasks).
+template <class Call>
+void as_thread(const Team* t, int k, Call&& call) {
+  const Team* const team = tl_team;
+  const int index = tl_index;
+  tl_team = t;
+  tl_index = k;
+  try {
+    call();
+  } catch (...) {
+    tl_team = team;
+    tl_index = index;
+    throw;
+  }
+  tl_team = team;
+  tl_index = index;
+}
+
 }  // namespace
 
 void Team::Signal::raise(std::uint32_t v) {
@@ -74,14 +97,14 @@ Team::Team(int size)
       throttled_(size_ > usable_cores()),
       pauses_(throttled_ ? kThrottledPauses : kPauses),
       idle_spin_(throttled_ ? std::chrono::microseconds(0) : idle_spin()),
-      done_(new Signal[static_cast<std::size_t>(size_)]) {
+      own_(new Own[static_cast<std::size_t>(size_)]) {
   workers_.reserve(static_cast<std::size_t>(size_ - 1));
   for (int k = 1; k < size_; ++k) workers_.emplace_back([this, k] { work(k); });
 }
 
 Team::~Team() {
-  stop_ = true;
-  go_.raise(go_.value.load(std::memory_order_relaxed) + 1);
+  go_.stop = true;
+  go_.signal.raise(go_.signal.value.load(std::memory_order_relaxed) + 1);
   for (std::thread& t : workers_) t.join();
 }
 
@@ -93,18 +116,18 @@ void Team::failed(std::exception_ptr e) {
 void Team::run_task(Task task) {
   if (running_) throw Error("Team::run: called from within a task of the same team");
   running_ = true;
-  task_ = task;
+  go_.task = task;
   error_ = nullptr;
-  const std::uint32_t g = go_.value.load(std::memory_order_relaxed) + 1;
-  go_.raise(g);
+  const std::uint32_t g = go_.signal.value.load(std::memory_order_relaxed) + 1;
+  go_.signal.raise(g);
   try {
-    task.call(task.fn, 0);
+    as_thread(this, 0, [&] { task.call(task.fn, 0); });
   } catch (...) {
     failed(std::current_exception());
   }
   for (int k = 1; k < size_; ++k)
-    done_[static_cast<std::size_t>(k)].wait_until([g](std::uint32_t v) { return v == g; }, pauses_,
-                                                  std::chrono::microseconds(0));
+    own_[static_cast<std::size_t>(k)].done.wait_until([g](std::uint32_t v) { return v == g; },
+                                                      pauses_, std::chrono::microseconds(0));
   running_ = false;
   if (error_) std::rethrow_exception(error_);
 }
@@ -112,27 +135,33 @@ void Team::run_task(Task task) {
 void Team::work(int k) {
   std::uint32_t seen = 0;
   for (;;) {
-    seen = go_.wait_until([seen](std::uint32_t v) { return v != seen; }, pauses_, idle_spin_);
-    if (stop_) return;
+    seen =
+        go_.signal.wait_until([seen](std::uint32_t v) { return v != seen; }, pauses_, idle_spin_);
+    if (go_.stop) return;
+    const Task task = go_.task;
     try {
-      task_.call(task_.fn, k);
+      as_thread(this, k, [&] { task.call(task.fn, k); });
     } catch (...) {
       failed(std::current_exception());
     }
-    done_[static_cast<std::size_t>(k)].raise(seen);
+    own_[static_cast<std::size_t>(k)].done.raise(seen);
   }
 }
 
 void Team::barrier() {
   if (size_ == 1) return;
-  const std::uint32_t gen = passed_.value.load(std::memory_order_acquire);
-  if (arrived_.fetch_add(1, std::memory_order_acq_rel) + 1 == size_) {
-    arrived_.store(0, std::memory_order_relaxed);
-    passed_.raise(gen + 1);
-    return;
+  if (tl_team != this) throw Error("Team::barrier: called outside a task of this team");
+  Signal& mine = own_[static_cast<std::size_t>(tl_index)].arrived;
+  // Every thread passes the same barriers: the counts agree, and another
+  // thread may already be at the next (a count ahead, never two).
+  const std::uint32_t gen = mine.value.load(std::memory_order_relaxed) + 1;
+  mine.raise(gen);
+  for (int j = 0; j < size_; ++j) {
+    if (j == tl_index) continue;
+    own_[static_cast<std::size_t>(j)].arrived.wait_until(
+        [gen](std::uint32_t v) { return static_cast<std::int32_t>(v - gen) >= 0; }, pauses_,
+        std::chrono::microseconds(0));
   }
-  passed_.wait_until([gen](std::uint32_t v) { return v != gen; }, pauses_,
-                     std::chrono::microseconds(0));
 }
 
 }  // namespace coagulum

@@ -36,6 +36,9 @@ class Team {
     run_task(Task{[](void* f, int k) { (*static_cast<F*>(f))(k); }, &fn});
   }
   // Within a task: waits until every thread of the team has reached it.
+  // Each thread announces its arrival on its own cache line and waits for
+  // the others' (one transfer from the last to arrive to each waiter).
+  // Outside a task of this team: Error (with one thread: nothing to wait for).
   void barrier();
 
  private:
@@ -43,10 +46,9 @@ class Team {
     void (*call)(void*, int);
     void* fn;
   };
-  // A counter one thread raises and others wait on, on a cache line of its
-  // own: a wait spins (pause) and then sleeps on a futex, the raise wakes
-  // only when a waiter sleeps.
-  struct alignas(64) Signal {
+  // A counter one thread raises and others wait on: a wait spins (pause)
+  // and then sleeps on a futex, the raise wakes only when a waiter sleeps.
+  struct Signal {
     std::atomic<std::uint32_t> value{0};
     std::atomic<int> sleepers{0};
     void raise(std::uint32_t v);
@@ -54,6 +56,13 @@ class Team {
     // `pauses` pauses, and then for `spin` at least, before sleeping.
     template <class Pred>
     std::uint32_t wait_until(Pred&& pred, unsigned pauses, std::chrono::microseconds spin);
+  };
+  // A thread's own signals, on a cache line of their own: only that
+  // thread raises them, `done` at the end of each task and `arrived`
+  // at each barrier (its count of barriers passed), the others wait on them.
+  struct alignas(64) Own {
+    Signal done;
+    Signal arrived;
   };
   void run_task(Task task);
   void work(int k);
@@ -63,15 +72,15 @@ class Team {
   bool throttled_;                       // more threads than usable cores
   unsigned pauses_;                      // how long a wait spins at first
   std::chrono::microseconds idle_spin_;  // and an idle worker's, after that
-  // The task of generation go_ (its fields written before go_ is raised).
-  Task task_{};
-  bool stop_ = false;
+  // The task of generation go_, on go_'s cache line (its fields written
+  // before go_ is raised): a worker woken reads both in one transfer.
+  struct alignas(64) Go {
+    Signal signal;
+    Task task{};
+    bool stop = false;
+  } go_;
   bool running_ = false;
-  Signal go_;
-  alignas(64) std::atomic<int> arrived_{0};
-  Signal passed_;  // barriers passed
-  // Per thread: the generation of the last task it finished.
-  std::unique_ptr<Signal[]> done_;
+  std::unique_ptr<Own[]> own_;
   std::mutex error_mutex_;
   std::exception_ptr error_;
   std::vector<std::thread> workers_;

@@ -60,7 +60,9 @@ for elf in "$tmp/root/usr/bin/coagulum" "$tmp"/root/usr/lib/libcoagulum_core.so.
   resolved=$(LD_LIBRARY_PATH="$tmp/root/usr/lib" ldd "$elf")
   for soname in $(readelf -d "$elf" | sed -n 's/.*(NEEDED).*\[\(.*\)\]/\1/p'); do
     grep -qxF "$soname" <<<"$shipped" && continue
-    path=$(awk -v s="$soname" '$1 == s && $2 == "=>" {print $3}' <<<"$resolved")
+    # "soname => /path (addr)", or for the dynamic loader "/path (addr)".
+    path=$(awk -v s="$soname" '($1 == s && $2 == "=>") {print $3; exit}
+      (substr($1, length($1) - length(s)) == "/" s) {print $1; exit}' <<<"$resolved")
     [ -n "$path" ] && [ "$path" != "not" ] || fail "${elf##*/} needs $soname, which is not found"
     pkg=$(owner "$path") || fail "no package holds $path (needed by ${elf##*/})"
     # The package, or a name it provides (libboost-regex1.74.0 provides
