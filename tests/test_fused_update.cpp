@@ -104,3 +104,31 @@ TEST_CASE("fused update: end_step_and_compute with an update equals the update t
       }
   });
 }
+
+TEST_CASE("fused update: an update that throws on either thread reaches the caller") {
+  // On two threads the update and end_step share a task with a barrier
+  // between them: the thread that throws must still meet the other there.
+  test::on_one_and_two_threads([](int threads) {
+    CAPTURE(threads);
+    const Scenario sc = test::tiny(test::contact_cells()[0]);
+    auto scene = Scene::build(compose(sc));
+    auto in = Registry::global().make<Integrator>(sc.integrator_kind, sc.integrator, sc.medium);
+    const double dt = 1e-10;
+    for (int k = 1; k <= 20; ++k) in->advance_to(*scene, k * dt);
+    const std::size_t n = scene->state.size();
+    for (const std::size_t bad : {std::size_t{0}, n - 1}) {
+      CAPTURE(bad);
+      Forces f;
+      std::vector<double> rate(scene->history.size());
+      scene->compute(scene->state, scene->history.data(), f, rate.data());
+      scene->state.t += dt;
+      const auto kick = [&](std::size_t lo, std::size_t hi) {
+        if (lo <= bad && bad < hi) throw Error("update failed");
+      };
+      CHECK_THROWS_WITH_AS(scene->end_step_and_compute(f, rate, dt, ParticleUpdate::of(kick)),
+                           "update failed", Error);
+      // The scene goes on: a step without an update.
+      CHECK_NOTHROW(scene->end_step_and_compute(f, rate, dt));
+    }
+  });
+}

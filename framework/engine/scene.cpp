@@ -4,8 +4,10 @@
 
 #include <algorithm>
 #include <array>
+#include <atomic>
 #include <chrono>
 #include <cmath>
+#include <exception>
 #include <limits>
 #ifdef _OPENMP
 #include <omp.h>
@@ -774,7 +776,8 @@ bool Scene::end_step() {
     part(0, n_near);
     return true;
   };
-  return dim_ == 3 ? end_step_d<3>(whole) : end_step_d<2>(whole);
+  const auto none = [](int) { return true; };
+  return dim_ == 3 ? end_step_d<3>(whole, none) : end_step_d<2>(whole, none);
 }
 
 void Scene::update_range(ParticleUpdate update, Forces& f, std::size_t lo, std::size_t hi,
@@ -883,7 +886,8 @@ bool Scene::pipelined_step(Forces& f, std::vector<double>& hist_rate, ParticleUp
   bool done;
   if (profile_->contact()) {
     neighbors_checked_ = kinematics_current_ = true;
-    changed = end_step_d<D>([&](auto& part, std::size_t) { return done = blocks(part); });
+    changed = end_step_d<D>([&](auto& part, std::size_t) { return done = blocks(part); },
+                            [](int) { return true; });
   } else {
     auto none = [](std::size_t, std::size_t) {};
     next_contacts_.clear();
@@ -905,6 +909,49 @@ bool Scene::pipelined_step(Forces& f, std::vector<double>& hist_rate, ParticleUp
   a.valid = true;
   f.approach = a;
   return true;
+}
+
+template <int D>
+bool Scene::update_end_step(ParticleUpdate update, Forces& f, bool& changed) {
+  const NeighborList<D>& nl = list<D>();
+  const std::size_t n = state.size();
+  const int threads = threads_for(n);
+  const std::vector<std::size_t>& cut = blocks(n, threads);
+  thread_part_.assign(static_cast<std::size_t>(threads), 0.0);
+  bool done = true;
+  std::atomic<bool> failed{false};
+  // Every thread reads the same maxima after the barrier: the same answer.
+  // A thread whose update throws still meets the others at the barrier,
+  // and then every thread stops (Team::run passes the exception on).
+  auto before = [&](int k) {
+    const auto u = static_cast<std::size_t>(k);
+    double m2 = 0, gap = 0;
+    std::exception_ptr error;
+    try {
+      update_range(update, f, cut[u], cut[u + 1], kTermsBlock, true, false, m2, gap);
+    } catch (...) {
+      error = std::current_exception();
+      failed = true;
+    }
+    thread_part_[u] = m2;
+    team(threads).barrier();
+    if (error) std::rethrow_exception(error);
+    if (failed) return false;
+    return !nl.beyond_skin(state.t, *std::max_element(thread_part_.begin(), thread_part_.end()));
+  };
+  neighbors_checked_ = kinematics_current_ = true;
+  auto whole = [&](auto& part, std::size_t n_near) {
+    part(0, n_near);
+    return true;
+  };
+  changed = end_step_d<D>(whole, [&](int k) { return done = before(k); });
+  terms_in_ = false;
+  if (done) return true;
+  neighbors_checked_ = kinematics_current_ = false;
+  const double m2 = *std::max_element(thread_part_.begin(), thread_part_.end());
+  ensure_neighbors(state, &m2);
+  neighbors_checked_ = true;
+  return false;
 }
 
 bool Scene::end_step_and_compute(Forces& f, std::vector<double>& hist_rate, double dt,
@@ -930,6 +977,17 @@ bool Scene::end_step_and_compute(Forces& f, std::vector<double>& hist_rate, doub
       if (done) {
         advance_rate_ = nullptr;
         neighbors_checked_ = false;
+        return changed;
+      }
+    } else if (update.call && !fused && threads_for(state.size()) > 1 && profile_->contact() &&
+               pipelined()) {
+      const bool done = dim_ == 3 ? update_end_step<3>(update, f, changed)
+                                  : update_end_step<2>(update, f, changed);
+      if (done) {
+        advance_rate_ = nullptr;
+        hist_rate.resize(history.size());
+        compute(state, history.data(), f, hist_rate.data());
+        neighbors_checked_ = kinematics_current_ = terms_in_ = false;
         return changed;
       }
     } else if (update.call) {
@@ -962,8 +1020,8 @@ bool Scene::end_step_and_compute(Forces& f, std::vector<double>& hist_rate, doub
   return changed;
 }
 
-template <int D, class Serial>
-bool Scene::end_step_d(Serial&& serial) {
+template <int D, class Serial, class Before>
+bool Scene::end_step_d(Serial&& serial, Before&& before) {
   const ContactModel* cm = profile_->contact();
   if (!cm) return false;
   ensure_neighbors(state);
@@ -1132,7 +1190,12 @@ bool Scene::end_step_d(Serial&& serial) {
     std::vector<int>& changed_by = end_step_changed_;
     changed_by.assign(static_cast<std::size_t>(threads), 0);
     Team& t = team(threads);
+    bool stopped = false;
     t.run([&](int k) {
+      if (!before(k)) {
+        if (k == 0) stopped = true;
+        return;
+      }
       const auto me = static_cast<std::size_t>(k);
       const auto size = static_cast<std::size_t>(threads);
       // The entries of this thread's rows.
@@ -1156,6 +1219,7 @@ bool Scene::end_step_d(Serial&& serial) {
       t.barrier();
       changed_by[me] = fill(lo, hi, counts[me]);
     });
+    if (stopped) return false;
     for (const int c : changed_by) any_changed |= c;
   }
   // The same number of contacts and none new: the same pairs in contact.

@@ -260,10 +260,21 @@ class Scene {
   Approach pair_rows(const State& s, std::size_t begin, std::size_t end, const double* hist,
                      double* hist_rate, Forces& f, Spill* spill) const;
   // end_step in D dimensions; on one thread over the near entries as
-  // serial(part, n_near) has part(lo, hi) make them, in order (false: it
-  // stopped, and the contacts are left as they were).
-  template <int D, class Serial>
-  bool end_step_d(Serial&& serial);
+  // serial(part, n_near) has part(lo, hi) make them, in order; on more,
+  // each thread k first calls before(k) in the same task (false, the same
+  // on every thread: stop). False: it stopped, and the contacts are left as
+  // they were.
+  template <int D, class Serial, class Before>
+  bool end_step_d(Serial&& serial, Before&& before);
+  // end_step_and_compute's update and end_step on several threads in one
+  // task: each thread updates its block of the particles (forces not
+  // started) and measures it against the neighbour list, then after a
+  // barrier makes end_step's contacts. The list must be that of the state
+  // before the update (pipelined()). False where the list is stale after
+  // the update: the update is complete, the list built anew, and end_step
+  // remains to be made; changed is end_step's answer.
+  template <int D>
+  bool update_end_step(ParticleUpdate update, Forces& f, bool& changed);
   template <int D>
   NeighborList<D>& list() const {
     if constexpr (D == 3)
@@ -300,8 +311,8 @@ class Scene {
   void update_range(ParticleUpdate update, Forces& f, std::size_t lo, std::size_t hi,
                     std::size_t chunk, bool measured, bool terms, double& m2, double& gap);
   // Whether end_step_and_compute's pass with an update on one thread can
-  // be pipelined: the neighbour list is that of the state before it and
-  // may hold. pipelined_step makes it: the update, the list's check, the
+  // be pipelined (on more: update_end_step): the neighbour list is that of
+  // the state before it and may hold. pipelined_step makes it: the update, the list's check, the
   // particle and wall terms, end_step and the pairs of compute, block by
   // block of pipeline_rows_ rows, each
   // block's pairs right after the particles they reach are updated: the
