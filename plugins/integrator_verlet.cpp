@@ -200,7 +200,8 @@ class Verlet final : public Integrator {
         kick_range<true>(s, lo, hi, h, dt, open);
       };
       s.t = t_new;
-      scene.end_step_and_compute(f_, rate_, dt, ParticleUpdate::of(update));
+      // The drift moves each particle by dt times its new velocity.
+      scene.end_step_and_compute(f_, rate_, dt, ParticleUpdate::of(update, true));
     }
     if (last || !fuse)
       kick(scene, s, h);
@@ -354,7 +355,8 @@ class Verlet final : public Integrator {
       }
     };
     s.t = t_new;
-    scene.end_step_and_compute(f_, rate_, dt, ParticleUpdate::of(first));
+    // Each particle moves by dq, its velocity set to dq / dt.
+    scene.end_step_and_compute(f_, rate_, dt, ParticleUpdate::of(first, true));
     fx = f_.fx.data();
     fy = f_.fy.data();
     tq = f_.torque.data();

@@ -132,3 +132,49 @@ TEST_CASE("fused update: an update that throws on either thread reaches the call
     }
   });
 }
+
+TEST_CASE(
+    "fused update: an update that moves by the velocities has the list rebuilt at the same steps") {
+  // With moves_by_velocity the neighbour check follows a bound on the
+  // displacement from the velocities (Scene::drift_bound_) and measures
+  // the displacement only where the bound may reach the skin: the list
+  // must be rebuilt at exactly the steps the displacement measured at
+  // every step gives, so the two runs stay the same bit for bit. On one
+  // thread also through the pipelined pass in blocks of 128 rows.
+  test::on_one_and_two_threads([](int threads) {
+    for (const auto& sets : test::contact_cells())
+      for (const std::size_t rows : {std::size_t{0}, std::size_t{128}}) {
+        CAPTURE(threads);
+        CAPTURE(sets.size());
+        CAPTURE(rows);
+        const Scenario sc = test::tiny(sets);
+        auto fused = Scene::build(compose(sc));
+        auto plain = Scene::build(compose(sc));
+        if (rows > 0) fused->pipeline_blocks(0, rows);
+        const double dt = 1e-10;
+        Forces ff, fp;
+        std::vector<double> rf, rp;
+        fused->compute(fused->state, fused->history.data(), ff, nullptr);
+        plain->compute(plain->state, plain->history.data(), fp, nullptr);
+        const auto builds = fused->neighbor_builds();
+        for (int k = 0; k < 400; ++k) {
+          fused->state.t += dt;
+          plain->state.t += dt;
+          const auto kick = [&](std::size_t lo, std::size_t hi) {
+            update(fused->state, ff, dt, 0.0, 0, lo, hi);
+          };
+          rf.resize(fused->history.size());
+          rp.resize(plain->history.size());
+          fused->end_step_and_compute(ff, rf, dt, ParticleUpdate::of(kick, true));
+          update(plain->state, fp, dt, 0.0, 0, 0, plain->state.size());
+          plain->end_step_and_compute(fp, rp, dt);
+          REQUIRE(fused->neighbor_builds() == plain->neighbor_builds());
+          REQUIRE(same(fused->state, plain->state));
+        }
+        CHECK(test::same_forces(ff, fp, true));
+        CHECK(fused->history == plain->history);
+        // The runs met rebuilds for the bound to be tested against.
+        CHECK(fused->neighbor_builds() >= builds + 3);
+      }
+  });
+}

@@ -67,6 +67,45 @@ double NeighborList<D>::displacement2(double t, const Points& p, std::size_t lo,
 }
 
 template <int D>
+double NeighborList<D>::velocity2(double dt, const Points& v, const Points& p, std::size_t lo,
+                                  std::size_t hi) const {
+  // As displacement2: two at a time in each of two running maxima.
+  const Points vel = v, now = p;
+  using V = double __attribute__((vector_size(16)));
+  auto load = [](const double* a) {
+    V x;
+    std::memcpy(&x, a, sizeof x);
+    return x;
+  };
+  auto d2 = [&](std::size_t i, auto zero) {
+    using T = decltype(zero);
+    auto at = [&](const double* a) {
+      if constexpr (std::is_same_v<T, V>)
+        return load(a + i);
+      else
+        return a[i];
+    };
+    const T dx = dt * (at(vel[0]) - G_ * at(now[1]) - u0_);
+    T s = dx * dx;
+    for (int k = 1; k < D; ++k) {
+      const T d = dt * at(vel[k]);
+      s += d * d;
+    }
+    return s;
+  };
+  V m0 = {0, 0}, m1 = {0, 0};
+  std::size_t i = lo;
+  for (; i + 4 <= hi; i += 4) {
+    const V a = d2(i, V{}), b = d2(i + 2, V{});
+    m0 = a > m0 ? a : m0;
+    m1 = b > m1 ? b : m1;
+  }
+  double m = std::max(std::max(m0[0], m0[1]), std::max(m1[0], m1[1]));
+  for (; i < hi; ++i) m = std::max(m, d2(i, 0.0));
+  return m;
+}
+
+template <int D>
 bool NeighborList<D>::beyond_skin(double t, double m2) const {
   // A pair outside the list at the build (centre distance > r_cut + skin) is
   // inside r_cut now only if its relative displacement exceeds the skin: at

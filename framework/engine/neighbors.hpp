@@ -66,6 +66,15 @@ class NeighborList {
   // Whether a largest squared displacement m2 at time t may bring a pair
   // from outside the list into r_cut.
   bool beyond_skin(double t, double m2) const;
+  // The largest squared dt (v - u(p)) of the points [lo, hi): what a step
+  // of dt that moves each point by dt times its velocity v after it
+  // changes of its displacement from the affine motion u (the flow at the
+  // point's position after the step; see Scene::drift_bound_).
+  double velocity2(double dt, const Points& v, const Points& p, std::size_t lo,
+                   std::size_t hi) const;
+  // The shear rate and the velocity at coordinate 0 of the affine motion.
+  double shear_rate() const { return G_; }
+  double flow_offset() const { return u0_; }
   void build(double t, const Points& p, std::size_t n);
   void ensure(double t, const Points& p, std::size_t n) {
     if (stale(t, p, n)) build(t, p, n);

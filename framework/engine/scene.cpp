@@ -195,15 +195,21 @@ void Scene::adapt_skin(NeighborList<D>& nl, double t) const {
 void Scene::ensure_neighbors(const State& s, const double* m2) const {
   // Whether list nl misses a pair: its particles' largest displacement
   // measured by the threads' blocks of them.
+  double measured = -1;  // the displacement measured, if it was
   auto stale = [&](const auto& nl, const auto& p) {
     if (!nl.comparable(s.t, s.size())) return true;
-    if (m2) return nl.beyond_skin(s.t, *m2);
-    thread_part_.assign(static_cast<std::size_t>(threads_for(s.size())), 0.0);
-    for_blocks(s.size(), [&](std::size_t lo, std::size_t hi, int k) {
-      thread_part_[static_cast<std::size_t>(k)] = nl.displacement2(s.t, p, lo, hi);
-    });
-    return nl.beyond_skin(s.t, *std::max_element(thread_part_.begin(), thread_part_.end()));
+    if (m2) {
+      measured = *m2;
+    } else {
+      thread_part_.assign(static_cast<std::size_t>(threads_for(s.size())), 0.0);
+      for_blocks(s.size(), [&](std::size_t lo, std::size_t hi, int k) {
+        thread_part_[static_cast<std::size_t>(k)] = nl.displacement2(s.t, p, lo, hi);
+      });
+      measured = *std::max_element(thread_part_.begin(), thread_part_.end());
+    }
+    return nl.beyond_skin(s.t, measured);
   };
+  bool built = false;
   if (neighbors_checked_) {
     // end_step_and_compute: end_step checked the list at this very state.
   } else if (dim_ == 3) {
@@ -213,13 +219,25 @@ void Scene::ensure_neighbors(const State& s, const double* m2) const {
       if (box3_.sheared()) neighbors3_.set_box(box3_at(s.t));
       adapt_skin(neighbors3_, s.t);
       neighbors3_.build(s.t, p, s.size());
+      built = true;
     }
   } else {
     const NeighborList<2>::Points p{s.x.data(), s.y.data()};
     if (stale(neighbors_, p)) {
       adapt_skin(neighbors_, s.t);
       neighbors_.build(s.t, p, s.size());
+      built = true;
     }
+  }
+  if (&s == &state && (built || measured >= 0)) {
+    if (built) {
+      build_extent_ = 0;
+      for (const auto* a : {&s.x, &s.y, &s.z})
+        if (a->size() > 0) build_extent_ = std::max(build_extent_, a->abs().maxCoeff());
+    }
+    drift_bound_ = built ? 0.0 : std::sqrt(measured);
+    drift_t_ = s.t;
+    drift_build_ = neighbor_builds();
   }
   if (slots_build_ == neighbor_builds()) return;
   slots_build_ = neighbor_builds();
@@ -780,24 +798,59 @@ bool Scene::end_step() {
   return dim_ == 3 ? end_step_d<3>(whole, none) : end_step_d<2>(whole, none);
 }
 
-void Scene::update_range(ParticleUpdate update, Forces& f, std::size_t lo, std::size_t hi,
-                         std::size_t chunk, bool measured, bool terms, double& m2, double& gap) {
+double Scene::displacement2(std::size_t lo, std::size_t hi) const {
   const double t = state.t;
+  return dim_ == 3 ? neighbors3_.displacement2(t, {state.x.data(), state.y.data(), state.z.data()},
+                                               lo, hi)
+                   : neighbors_.displacement2(t, {state.x.data(), state.y.data()}, lo, hi);
+}
+
+double Scene::coordinate_rounding() const {
+  // The coordinates now are at most those at the build carried by the flow
+  // (|G| t y0 + |u0| t) and displaced by the bound; each operation on one
+  // rounds by half an ulp (1.1e-16 of it): ample for the few a step makes.
+  const double G = dim_ == 3 ? neighbors3_.shear_rate() : neighbors_.shear_rate();
+  const double u0 = dim_ == 3 ? neighbors3_.flow_offset() : neighbors_.flow_offset();
+  const double since = state.t - (dim_ == 3 ? neighbors3_.built_at() : neighbors_.built_at());
+  const double extent =
+      build_extent_ * (1 + std::fabs(G) * since) + std::fabs(u0) * since + drift_bound_;
+  return 1e-15 * extent;
+}
+
+double Scene::drift_after(double c2, double dt) const {
+  const double G = dim_ == 3 ? neighbors3_.shear_rate() : neighbors_.shear_rate();
+  return (drift_bound_ + std::sqrt(c2) * (1 + 1e-12)) * (1 + std::fabs(G) * dt) +
+         coordinate_rounding();
+}
+
+bool Scene::holds_with(double bound) const {
+  // With a margin for the rounding of the displacement's own measure.
+  const double b = bound * (1 + 1e-9) + coordinate_rounding();
+  return dim_ == 3 ? !neighbors3_.beyond_skin(state.t, b * b)
+                   : !neighbors_.beyond_skin(state.t, b * b);
+}
+
+void Scene::update_range(ParticleUpdate update, Forces& f, std::size_t lo, std::size_t hi,
+                         std::size_t chunk, Measure measure, double dt, bool terms, double& m2,
+                         double& gap) {
   for (std::size_t b = lo; b < hi; b += chunk) {
     const std::size_t e = std::min(hi, b + chunk);
     update.call(update.fn, b, e);
-    if (measured) {
-      const double d2 =
-          dim_ == 3
-              ? neighbors3_.displacement2(t, {state.x.data(), state.y.data(), state.z.data()}, b, e)
-              : neighbors_.displacement2(t, {state.x.data(), state.y.data()}, b, e);
-      m2 = std::max(m2, d2);
+    if (measure == Measure::exact) {
+      m2 = std::max(m2, displacement2(b, e));
+    } else if (measure == Measure::velocity) {
+      const State& s = state;
+      m2 = std::max(m2, dim_ == 3
+                            ? neighbors3_.velocity2(dt, {s.vx.data(), s.vy.data(), s.vz.data()},
+                                                    {s.x.data(), s.y.data(), s.z.data()}, b, e)
+                            : neighbors_.velocity2(dt, {s.vx.data(), s.vy.data()},
+                                                   {s.x.data(), s.y.data()}, b, e));
     }
     if (terms) gap = std::min(gap, start_forces(state, b, e, f));
   }
 }
 
-void Scene::update_and_terms(ParticleUpdate update, Forces& f, bool terms) {
+void Scene::update_and_terms(ParticleUpdate update, Forces& f, bool terms, double dt) {
   const std::size_t n = state.size();
   const int threads = threads_for(n);
   const auto team = static_cast<std::size_t>(threads);
@@ -805,18 +858,36 @@ void Scene::update_and_terms(ParticleUpdate update, Forces& f, bool terms) {
   const double t = state.t;
   const bool measured =
       pairs && (dim_ == 3 ? neighbors3_.comparable(t, n) : neighbors_.comparable(t, n));
+  // On one thread, an update that moves by the velocities by drift_bound_
+  // where it holds (the displacement measured only where it may not).
+  const Measure measure = !measured ? Measure::none
+                          : threads == 1 && update.moves_by_velocity && drift_holds(dt)
+                              ? Measure::velocity
+                              : Measure::exact;
   thread_part_.assign(team, 0.0);
   thread_gap_.assign(team, std::numeric_limits<double>::infinity());
   for_blocks(n, [&](std::size_t lo, std::size_t hi, int k) {
     double m2 = 0, gap = std::numeric_limits<double>::infinity();
-    update_range(update, f, lo, hi, kTermsBlock, measured, terms, m2, gap);
+    update_range(update, f, lo, hi, kTermsBlock, measure, dt, terms, m2, gap);
     thread_part_[static_cast<std::size_t>(k)] = m2;
     thread_gap_[static_cast<std::size_t>(k)] = gap;
   });
   terms_gap_ = *std::min_element(thread_gap_.begin(), thread_gap_.end());
   if (pairs) {
-    const double m2 = *std::max_element(thread_part_.begin(), thread_part_.end());
-    ensure_neighbors(state, &m2);
+    double m2 = *std::max_element(thread_part_.begin(), thread_part_.end());
+    bool held = false;
+    if (measure == Measure::velocity) {
+      const double bound = drift_after(m2, dt);
+      held = holds_with(bound);
+      if (held) {
+        drift_bound_ = bound;
+        drift_t_ = t;
+      } else {
+        m2 = displacement2(0, n);
+      }
+    }
+    neighbors_checked_ = held;
+    ensure_neighbors(state, &m2);  // with held: the slots alone
     neighbors_checked_ = true;
   }
   terms_in_ = terms;
@@ -834,7 +905,7 @@ bool Scene::pipelined() const {
 
 template <int D>
 bool Scene::pipelined_step(Forces& f, std::vector<double>& hist_rate, ParticleUpdate update,
-                           bool& changed) {
+                           double dt, bool& changed) {
   const NeighborList<D>& nl = list<D>();
   const std::size_t n = state.size(), rows = nl.rows();  // pipelined(): rows == n
   const double t = state.t;
@@ -853,11 +924,25 @@ bool Scene::pipelined_step(Forces& f, std::vector<double>& hist_rate, ParticleUp
   double m2 = 0, gap = std::numeric_limits<double>::infinity();
   std::size_t updated = 0;
   const std::size_t chunk = std::min(kTermsBlock, block);
+  // An update that moves by the velocities by drift_bound_ while it holds
+  // (m2 the largest squared change, velocity2), then by the displacement
+  // (m2 its largest square).
+  Measure measure =
+      update.moves_by_velocity && drift_holds(dt) ? Measure::velocity : Measure::exact;
   auto update_to = [&](std::size_t need) {
     if (updated >= need) return;
     const std::size_t e = std::min(n, updated + (need - updated + chunk - 1) / chunk * chunk);
-    update_range(update, f, updated, e, chunk, true, true, m2, gap);
+    update_range(update, f, updated, e, chunk, measure, dt, true, m2, gap);
     updated = e;
+  };
+  // Whether the list holds for the particles updated so far.
+  auto holds = [&] {
+    if (measure == Measure::velocity) {
+      if (holds_with(drift_after(m2, dt))) return true;
+      measure = Measure::exact;
+      m2 = displacement2(0, updated);
+    }
+    return !nl.beyond_skin(t, m2);
   };
   Approach a;
   rate_next_.clear();
@@ -872,7 +957,7 @@ bool Scene::pipelined_step(Forces& f, std::vector<double>& hist_rate, ParticleUp
     for (std::size_t b = 0; b < rows; b += block) {
       const std::size_t e = std::min(rows, b + block);
       update_to(e < rows ? std::max<std::size_t>(e, block_reach_[b / block]) : n);
-      if (nl.beyond_skin(t, m2)) return false;
+      if (!holds()) return false;
       std::size_t e1 = e0;
       while (e1 < n_near && near_ij[e1][0] < e) ++e1;
       part(e0, e1);
@@ -881,7 +966,7 @@ bool Scene::pipelined_step(Forces& f, std::vector<double>& hist_rate, ParticleUp
       a.merge(pair_rows<D>(state, b, e, next_history_.data(), rate_next_.data(), f, nullptr));
     }
     update_to(n);
-    return !nl.beyond_skin(t, m2);
+    return holds();
   };
   bool done;
   if (profile_->contact()) {
@@ -895,14 +980,17 @@ bool Scene::pipelined_step(Forces& f, std::vector<double>& hist_rate, ParticleUp
     done = blocks(none);
   }
   if (!done) {
-    // Stale: the rest updated and the list built anew by the caller's
-    // passes, which start the forces again.
+    // Stale (found by the displacement): the rest updated and the list
+    // built anew by the caller's passes, which start the forces again.
     update_to(n);
     neighbors_checked_ = false;
     ensure_neighbors(state, &m2);
     neighbors_checked_ = true;
     return false;
   }
+  drift_bound_ = measure == Measure::velocity ? drift_after(m2, dt) : std::sqrt(m2);
+  drift_t_ = t;
+  drift_build_ = nl.builds();
   ++rhs_evaluations_;
   std::swap(hist_rate, rate_next_);
   a.wall_gap = gap;
@@ -928,7 +1016,7 @@ bool Scene::update_end_step(ParticleUpdate update, Forces& f, bool& changed) {
     double m2 = 0, gap = 0;
     std::exception_ptr error;
     try {
-      update_range(update, f, cut[u], cut[u + 1], kTermsBlock, true, false, m2, gap);
+      update_range(update, f, cut[u], cut[u + 1], kTermsBlock, Measure::exact, 0, false, m2, gap);
     } catch (...) {
       error = std::current_exception();
       failed = true;
@@ -946,7 +1034,12 @@ bool Scene::update_end_step(ParticleUpdate update, Forces& f, bool& changed) {
   };
   changed = end_step_d<D>(whole, [&](int k) { return done = before(k); });
   terms_in_ = false;
-  if (done) return true;
+  if (done) {
+    drift_bound_ = std::sqrt(*std::max_element(thread_part_.begin(), thread_part_.end()));
+    drift_t_ = state.t;
+    drift_build_ = nl.builds();
+    return true;
+  }
   neighbors_checked_ = kinematics_current_ = false;
   const double m2 = *std::max_element(thread_part_.begin(), thread_part_.end());
   ensure_neighbors(state, &m2);
@@ -971,8 +1064,8 @@ bool Scene::end_step_and_compute(Forces& f, std::vector<double>& hist_rate, doub
   bool changed = false;
   try {
     if (fused && pipelined()) {
-      const bool done = dim_ == 3 ? pipelined_step<3>(f, hist_rate, update, changed)
-                                  : pipelined_step<2>(f, hist_rate, update, changed);
+      const bool done = dim_ == 3 ? pipelined_step<3>(f, hist_rate, update, dt, changed)
+                                  : pipelined_step<2>(f, hist_rate, update, dt, changed);
       kinematics_current_ = terms_in_ = false;
       if (done) {
         advance_rate_ = nullptr;
@@ -991,7 +1084,7 @@ bool Scene::end_step_and_compute(Forces& f, std::vector<double>& hist_rate, doub
         return changed;
       }
     } else if (update.call) {
-      update_and_terms(update, f, fused);
+      update_and_terms(update, f, fused, dt);
     }
   } catch (...) {
     advance_rate_ = nullptr;

@@ -26,14 +26,18 @@ struct Contact {
 
 // An update of the particles [lo, hi) of a state, made by
 // Scene::end_step_and_compute (which says when): a callable by reference.
+// With moves_by_velocity, the update moves each particle by the step's dt
+// (end_step_and_compute's) times its velocity after it, up to rounding: the
+// neighbour check may then follow the displacement from the velocities.
 struct ParticleUpdate {
   void (*call)(const void*, std::size_t, std::size_t) = nullptr;
   const void* fn = nullptr;
+  bool moves_by_velocity = false;
   template <class Fn>
-  static ParticleUpdate of(const Fn& f) {
+  static ParticleUpdate of(const Fn& f, bool moves_by_velocity = false) {
     return {
         [](const void* p, std::size_t lo, std::size_t hi) { (*static_cast<const Fn*>(p))(lo, hi); },
-        &f};
+        &f, moves_by_velocity};
   }
 };
 
@@ -304,12 +308,49 @@ class Scene {
   // update and the neighbour list's check, with `terms` the particle and
   // wall terms too (on one thread; on more the threads' chunks start their
   // forces right before their pairs, which measured faster).
-  void update_and_terms(ParticleUpdate update, Forces& f, bool terms);
+  void update_and_terms(ParticleUpdate update, Forces& f, bool terms, double dt);
+  // How update_range measures the particles against the neighbour list:
+  // not at all; their displacement since the build (displacement2, which
+  // reads the positions at the build); or, for an update that moves each
+  // particle by dt times its velocity after it, what the step changed of
+  // that displacement (velocity2, from the velocities and positions the
+  // update left in the cache), for drift_bound_.
+  enum class Measure { none, exact, velocity };
   // The update of particles [lo, hi), chunk of them at a time, each chunk
-  // then measured against the neighbour list (with `measured`: into m2)
-  // and its forces started (with `terms`: the least wall gap into gap).
+  // then measured (the largest squared displacement or change into m2) and
+  // its forces started (with `terms`: the least wall gap into gap).
   void update_range(ParticleUpdate update, Forces& f, std::size_t lo, std::size_t hi,
-                    std::size_t chunk, bool measured, bool terms, double& m2, double& gap);
+                    std::size_t chunk, Measure measure, double dt, bool terms, double& m2,
+                    double& gap);
+  // An upper bound on every particle's displacement from the affine motion
+  // since the neighbour list's build drift_build_, for the state at time
+  // drift_t_: 0 at the build, the largest one after each measure of it,
+  // and after a step of dt whose largest change (velocity2) was c, with G
+  // the shear rate: (bound + c)(1 + |G| dt) (the flow at a particle's
+  // position after the step differs from that at its position at the
+  // build by G times its displacement along the gradient, at most the
+  // bound before plus c), plus the rounding of the coordinates. Only where
+  // the bound may reach the skin is the displacement measured: the list
+  // is rebuilt at the same steps as with the displacement measured every
+  // step. A step from any other state (another time, another list)
+  // measures the displacement.
+  mutable double drift_bound_ = 0, drift_t_ = 0;
+  mutable std::uint64_t drift_build_ = ~std::uint64_t{0};
+  // The largest coordinate (absolute) at the list's build, for the rounding.
+  mutable double build_extent_ = 0;
+  // Whether drift_bound_ holds for the state before a step of dt to now.
+  bool drift_holds(double dt) const {
+    return drift_build_ == neighbor_builds() && drift_t_ == state.t - dt;
+  }
+  // The bound after a step whose largest squared change was c2, and
+  // whether the list holds with a bound (with a margin for the rounding of
+  // the measures).
+  double drift_after(double c2, double dt) const;
+  bool holds_with(double bound) const;
+  // A bound on the rounding error of a coordinate now.
+  double coordinate_rounding() const;
+  // The largest squared displacement of the particles [lo, hi) since the build.
+  double displacement2(std::size_t lo, std::size_t hi) const;
   // Whether end_step_and_compute's pass with an update on one thread can
   // be pipelined (on more: update_end_step): the neighbour list is that of
   // the state before it and may hold. pipelined_step makes it: the update, the list's check, the
@@ -323,7 +364,7 @@ class Scene {
   // changed the contacts or history); changed is end_step's answer.
   bool pipelined() const;
   template <int D>
-  bool pipelined_step(Forces& f, std::vector<double>& hist_rate, ParticleUpdate update,
+  bool pipelined_step(Forces& f, std::vector<double>& hist_rate, ParticleUpdate update, double dt,
                       bool& changed);
   // pipelined_step's: the history rates it makes, and per block of rows
   // one past the highest particle they reach, for the list build reach_build_.
