@@ -5,7 +5,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
-#include <type_traits>
 
 namespace coagulum {
 
@@ -21,6 +20,37 @@ void NeighborList<D>::configure(double r_cut, double skin, const Box<D>& box, do
   start_.clear();
 }
 
+namespace {
+
+using V2 = double __attribute__((vector_size(16)));
+
+// The largest f(at) over the points [lo, hi), at(a) giving array a's value
+// at the point: two points at a time as a vector in each of two running
+// maxima (a maximum is the same in any order), then the rest one by one.
+template <class F>
+double largest(std::size_t lo, std::size_t hi, F&& f) {
+  auto two = [&](std::size_t i) {
+    return f([i](const double* a) {
+      V2 v;
+      std::memcpy(&v, a + i, sizeof v);
+      return v;
+    });
+  };
+  auto one = [&](std::size_t i) { return f([i](const double* a) { return a[i]; }); };
+  V2 m0 = {0, 0}, m1 = {0, 0};
+  std::size_t i = lo;
+  for (; i + 4 <= hi; i += 4) {
+    const V2 a = two(i), b = two(i + 2);
+    m0 = a > m0 ? a : m0;
+    m1 = b > m1 ? b : m1;
+  }
+  double m = std::max(std::max(m0[0], m0[1]), std::max(m1[0], m1[1]));
+  for (; i < hi; ++i) m = std::max(m, one(i));
+  return m;
+}
+
+}  // namespace
+
 template <int D>
 double NeighborList<D>::displacement2(double t, const Points& p, std::size_t lo,
                                       std::size_t hi) const {
@@ -30,79 +60,31 @@ double NeighborList<D>::displacement2(double t, const Points& p, std::size_t lo,
   const Points now = p;
   Points then;
   for (int k = 0; k < D; ++k) then[k] = p0_[k].data();
-  // Two particles at a time in each of two running maxima (a maximum is
-  // the same in any order), then the rest one by one.
-  using V = double __attribute__((vector_size(16)));
-  auto load = [](const double* a) {
-    V v;
-    std::memcpy(&v, a, sizeof v);
-    return v;
-  };
-  auto d2 = [&](std::size_t i, auto zero) {
-    using T = decltype(zero);
-    auto at = [&](const double* a) {
-      if constexpr (std::is_same_v<T, V>)
-        return load(a + i);
-      else
-        return a[i];
-    };
-    const T dx = at(now[0]) - at(then[0]) - shear * at(then[1]) - drift;
-    T s = dx * dx;
+  return largest(lo, hi, [&](auto at) {
+    const auto dx = at(now[0]) - at(then[0]) - shear * at(then[1]) - drift;
+    auto s = dx * dx;
     for (int k = 1; k < D; ++k) {
-      const T d = at(now[k]) - at(then[k]);
+      const auto d = at(now[k]) - at(then[k]);
       s += d * d;
     }
     return s;
-  };
-  V m0 = {0, 0}, m1 = {0, 0};
-  std::size_t i = lo;
-  for (; i + 4 <= hi; i += 4) {
-    const V a = d2(i, V{}), b = d2(i + 2, V{});
-    m0 = a > m0 ? a : m0;
-    m1 = b > m1 ? b : m1;
-  }
-  double m = std::max(std::max(m0[0], m0[1]), std::max(m1[0], m1[1]));
-  for (; i < hi; ++i) m = std::max(m, d2(i, 0.0));
-  return m;
+  });
 }
 
 template <int D>
 double NeighborList<D>::velocity2(double dt, const Points& v, const Points& p, std::size_t lo,
                                   std::size_t hi) const {
-  // As displacement2: two at a time in each of two running maxima.
   const Points vel = v, now = p;
-  using V = double __attribute__((vector_size(16)));
-  auto load = [](const double* a) {
-    V x;
-    std::memcpy(&x, a, sizeof x);
-    return x;
-  };
-  auto d2 = [&](std::size_t i, auto zero) {
-    using T = decltype(zero);
-    auto at = [&](const double* a) {
-      if constexpr (std::is_same_v<T, V>)
-        return load(a + i);
-      else
-        return a[i];
-    };
-    const T dx = dt * (at(vel[0]) - G_ * at(now[1]) - u0_);
-    T s = dx * dx;
+  const double G = G_, u0 = u0_;
+  return largest(lo, hi, [&](auto at) {
+    const auto dx = dt * (at(vel[0]) - G * at(now[1]) - u0);
+    auto s = dx * dx;
     for (int k = 1; k < D; ++k) {
-      const T d = dt * at(vel[k]);
+      const auto d = dt * at(vel[k]);
       s += d * d;
     }
     return s;
-  };
-  V m0 = {0, 0}, m1 = {0, 0};
-  std::size_t i = lo;
-  for (; i + 4 <= hi; i += 4) {
-    const V a = d2(i, V{}), b = d2(i + 2, V{});
-    m0 = a > m0 ? a : m0;
-    m1 = b > m1 ? b : m1;
-  }
-  double m = std::max(std::max(m0[0], m0[1]), std::max(m1[0], m1[1]));
-  for (; i < hi; ++i) m = std::max(m, d2(i, 0.0));
-  return m;
+  });
 }
 
 template <int D>
