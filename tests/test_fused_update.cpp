@@ -43,65 +43,72 @@ void update(State& s, const Forces& f, double dt, double shift, std::size_t from
   }
 }
 
+// fn(sc, rows) for each cell with contacts (tests/run_support.hpp) and
+// pipelined blocks of `rows` rows (0: the scene's own), on 1 and 2 threads.
+template <class Fn>
+void each_cell(Fn&& fn) {
+  test::on_one_and_two_threads([&](int threads) {
+    for (const auto& sets : test::contact_cells())
+      for (const std::size_t rows : {std::size_t{0}, std::size_t{128}}) {
+        CAPTURE(threads);
+        CAPTURE(sets.size());
+        CAPTURE(rows);
+        fn(test::tiny(sets), rows);
+      }
+  });
+}
+
 }  // namespace
 
 TEST_CASE("fused update: end_step_and_compute with an update equals the update then the call") {
   // The run tests' small cell with contacts (tests/run_support.hpp); on one
   // thread also with the pipelined pass in blocks of 128 rows (which large
   // scenes take), whose pairs then reach into later blocks.
-  test::on_one_and_two_threads([](int threads) {
-    for (const auto& sets : test::contact_cells())
-      for (const std::size_t rows : {std::size_t{0}, std::size_t{128}}) {
-        CAPTURE(threads);
-        CAPTURE(sets.size());
-        CAPTURE(rows);
-        const Scenario sc = test::tiny(sets);
-        // Two scenes run alike to the same state.
-        auto fused = Scene::build(compose(sc));
-        auto plain = Scene::build(compose(sc));
-        const double dt = 1e-10;
-        for (Scene* scene : {fused.get(), plain.get()}) {
-          auto in =
-              Registry::global().make<Integrator>(sc.integrator_kind, sc.integrator, sc.medium);
-          for (int k = 1; k <= 100; ++k) in->advance_to(*scene, k * dt);
-        }
-        REQUIRE(same(fused->state, plain->state));
-        REQUIRE(fused->contacts().size() > 10);
-        if (rows > 0) fused->pipeline_blocks(0, rows);
-        // A step within the skin, then one that moves every particle by a
-        // particle radius, then one that moves the last 20 alone: the list
-        // must be built anew.
-        const std::size_t n = fused->state.size();
-        for (const auto& [shift, from] :
-             {std::pair{0.0, std::size_t{0}}, std::pair{sc.medium.R_p, std::size_t{0}},
-              std::pair{sc.medium.R_p, n - 20}}) {
-          CAPTURE(shift);
-          CAPTURE(from);
-          Forces ff, fp;
-          std::vector<double> rf(fused->history.size()), rp(plain->history.size());
-          fused->compute(fused->state, fused->history.data(), ff, rf.data());
-          plain->compute(plain->state, plain->history.data(), fp, rp.data());
-          REQUIRE(test::same_forces(ff, fp, true));
-          const auto builds = fused->neighbor_builds();
-          REQUIRE(plain->neighbor_builds() == builds);
-          fused->state.t += dt;
-          plain->state.t += dt;
-          const auto kick = [&](std::size_t lo, std::size_t hi) {
-            update(fused->state, ff, dt, shift, from, lo, hi);
-          };
-          const bool changed_f = fused->end_step_and_compute(ff, rf, dt, ParticleUpdate::of(kick));
-          update(plain->state, fp, dt, shift, from, 0, plain->state.size());
-          const bool changed_p = plain->end_step_and_compute(fp, rp, dt);
-          CHECK(same(fused->state, plain->state));
-          CHECK(test::same_forces(ff, fp, true));
-          CHECK(rf == rp);
-          CHECK(changed_f == changed_p);
-          CHECK(fused->contacts().size() == plain->contacts().size());
-          CHECK(fused->history == plain->history);
-          CHECK(fused->neighbor_builds() == plain->neighbor_builds());
-          if (shift > 0) CHECK(fused->neighbor_builds() > builds);
-        }
-      }
+  each_cell([](const Scenario& sc, std::size_t rows) {
+    // Two scenes run alike to the same state.
+    auto fused = Scene::build(compose(sc));
+    auto plain = Scene::build(compose(sc));
+    const double dt = 1e-10;
+    for (Scene* scene : {fused.get(), plain.get()}) {
+      auto in = Registry::global().make<Integrator>(sc.integrator_kind, sc.integrator, sc.medium);
+      for (int k = 1; k <= 100; ++k) in->advance_to(*scene, k * dt);
+    }
+    REQUIRE(same(fused->state, plain->state));
+    REQUIRE(fused->contacts().size() > 10);
+    if (rows > 0) fused->pipeline_blocks(0, rows);
+    // A step within the skin, then one that moves every particle by a
+    // particle radius, then one that moves the last 20 alone: the list
+    // must be built anew.
+    const std::size_t n = fused->state.size();
+    for (const auto& [shift, from] :
+         {std::pair{0.0, std::size_t{0}}, std::pair{sc.medium.R_p, std::size_t{0}},
+          std::pair{sc.medium.R_p, n - 20}}) {
+      CAPTURE(shift);
+      CAPTURE(from);
+      Forces ff, fp;
+      std::vector<double> rf(fused->history.size()), rp(plain->history.size());
+      fused->compute(fused->state, fused->history.data(), ff, rf.data());
+      plain->compute(plain->state, plain->history.data(), fp, rp.data());
+      REQUIRE(test::same_forces(ff, fp, true));
+      const auto builds = fused->neighbor_builds();
+      REQUIRE(plain->neighbor_builds() == builds);
+      fused->state.t += dt;
+      plain->state.t += dt;
+      const auto kick = [&](std::size_t lo, std::size_t hi) {
+        update(fused->state, ff, dt, shift, from, lo, hi);
+      };
+      const bool changed_f = fused->end_step_and_compute(ff, rf, dt, ParticleUpdate::of(kick));
+      update(plain->state, fp, dt, shift, from, 0, plain->state.size());
+      const bool changed_p = plain->end_step_and_compute(fp, rp, dt);
+      CHECK(same(fused->state, plain->state));
+      CHECK(test::same_forces(ff, fp, true));
+      CHECK(rf == rp);
+      CHECK(changed_f == changed_p);
+      CHECK(fused->contacts().size() == plain->contacts().size());
+      CHECK(fused->history == plain->history);
+      CHECK(fused->neighbor_builds() == plain->neighbor_builds());
+      if (shift > 0) CHECK(fused->neighbor_builds() > builds);
+    }
   });
 }
 
@@ -141,40 +148,33 @@ TEST_CASE(
   // must be rebuilt at exactly the steps the displacement measured at
   // every step gives, so the two runs stay the same bit for bit. On one
   // thread also through the pipelined pass in blocks of 128 rows.
-  test::on_one_and_two_threads([](int threads) {
-    for (const auto& sets : test::contact_cells())
-      for (const std::size_t rows : {std::size_t{0}, std::size_t{128}}) {
-        CAPTURE(threads);
-        CAPTURE(sets.size());
-        CAPTURE(rows);
-        const Scenario sc = test::tiny(sets);
-        auto fused = Scene::build(compose(sc));
-        auto plain = Scene::build(compose(sc));
-        if (rows > 0) fused->pipeline_blocks(0, rows);
-        const double dt = 1e-10;
-        Forces ff, fp;
-        std::vector<double> rf, rp;
-        fused->compute(fused->state, fused->history.data(), ff, nullptr);
-        plain->compute(plain->state, plain->history.data(), fp, nullptr);
-        const auto builds = fused->neighbor_builds();
-        for (int k = 0; k < 400; ++k) {
-          fused->state.t += dt;
-          plain->state.t += dt;
-          const auto kick = [&](std::size_t lo, std::size_t hi) {
-            update(fused->state, ff, dt, 0.0, 0, lo, hi);
-          };
-          rf.resize(fused->history.size());
-          rp.resize(plain->history.size());
-          fused->end_step_and_compute(ff, rf, dt, ParticleUpdate::of(kick, true));
-          update(plain->state, fp, dt, 0.0, 0, 0, plain->state.size());
-          plain->end_step_and_compute(fp, rp, dt);
-          REQUIRE(fused->neighbor_builds() == plain->neighbor_builds());
-          REQUIRE(same(fused->state, plain->state));
-        }
-        CHECK(test::same_forces(ff, fp, true));
-        CHECK(fused->history == plain->history);
-        // The runs met rebuilds for the bound to be tested against.
-        CHECK(fused->neighbor_builds() >= builds + 3);
-      }
+  each_cell([](const Scenario& sc, std::size_t rows) {
+    auto fused = Scene::build(compose(sc));
+    auto plain = Scene::build(compose(sc));
+    if (rows > 0) fused->pipeline_blocks(0, rows);
+    const double dt = 1e-10;
+    Forces ff, fp;
+    std::vector<double> rf, rp;
+    fused->compute(fused->state, fused->history.data(), ff, nullptr);
+    plain->compute(plain->state, plain->history.data(), fp, nullptr);
+    const auto builds = fused->neighbor_builds();
+    for (int k = 0; k < 400; ++k) {
+      fused->state.t += dt;
+      plain->state.t += dt;
+      const auto kick = [&](std::size_t lo, std::size_t hi) {
+        update(fused->state, ff, dt, 0.0, 0, lo, hi);
+      };
+      rf.resize(fused->history.size());
+      rp.resize(plain->history.size());
+      fused->end_step_and_compute(ff, rf, dt, ParticleUpdate::of(kick, true));
+      update(plain->state, fp, dt, 0.0, 0, 0, plain->state.size());
+      plain->end_step_and_compute(fp, rp, dt);
+      REQUIRE(fused->neighbor_builds() == plain->neighbor_builds());
+      REQUIRE(same(fused->state, plain->state));
+    }
+    CHECK(test::same_forces(ff, fp, true));
+    CHECK(fused->history == plain->history);
+    // The runs met rebuilds for the bound to be tested against.
+    CHECK(fused->neighbor_builds() >= builds + 3);
   });
 }

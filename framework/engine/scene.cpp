@@ -235,9 +235,7 @@ void Scene::ensure_neighbors(const State& s, const double* m2) const {
       for (const auto* a : {&s.x, &s.y, &s.z})
         if (a->size() > 0) build_extent_ = std::max(build_extent_, a->abs().maxCoeff());
     }
-    drift_bound_ = built ? 0.0 : std::sqrt(measured);
-    drift_t_ = s.t;
-    drift_build_ = neighbor_builds();
+    set_drift_bound(built ? 0.0 : std::sqrt(measured));
   }
   if (slots_build_ == neighbor_builds()) return;
   slots_build_ = neighbor_builds();
@@ -281,6 +279,14 @@ void Scene::for_each_pair(const State& s, double range, Visit&& visit) const {
 }
 
 namespace {
+
+// end_step_d's drivers: one serial pass over every near entry; nothing
+// before the threads' passes.
+constexpr auto kAllEntries = [](auto& part, std::size_t n_near) {
+  part(0, n_near);
+  return true;
+};
+constexpr auto kNothingBefore = [](int) { return true; };
 // Relative motion at the contact point. The contact point divides the centre
 // line in the ratio of the radii, so each lever arm is r/2 for equal particles:
 // rigid rotation of a pair then gives exactly zero slip. Both forms are
@@ -789,13 +795,8 @@ double Scene::contact_rate2(double h) const {
 }
 
 bool Scene::end_step() {
-  // One pass over every near entry.
-  const auto whole = [](auto& part, std::size_t n_near) {
-    part(0, n_near);
-    return true;
-  };
-  const auto none = [](int) { return true; };
-  return dim_ == 3 ? end_step_d<3>(whole, none) : end_step_d<2>(whole, none);
+  return dim_ == 3 ? end_step_d<3>(kAllEntries, kNothingBefore)
+                   : end_step_d<2>(kAllEntries, kNothingBefore);
 }
 
 double Scene::displacement2(std::size_t lo, std::size_t hi) const {
@@ -879,12 +880,10 @@ void Scene::update_and_terms(ParticleUpdate update, Forces& f, bool terms, doubl
     if (measure == Measure::velocity) {
       const double bound = drift_after(m2, dt);
       held = holds_with(bound);
-      if (held) {
-        drift_bound_ = bound;
-        drift_t_ = t;
-      } else {
+      if (held)
+        set_drift_bound(bound);
+      else
         m2 = displacement2(0, n);
-      }
     }
     neighbors_checked_ = held;
     ensure_neighbors(state, &m2);  // with held: the slots alone
@@ -968,11 +967,11 @@ bool Scene::pipelined_step(Forces& f, std::vector<double>& hist_rate, ParticleUp
     update_to(n);
     return holds();
   };
-  bool done;
+  bool done = false;
   if (profile_->contact()) {
     neighbors_checked_ = kinematics_current_ = true;
-    changed = end_step_d<D>([&](auto& part, std::size_t) { return done = blocks(part); },
-                            [](int) { return true; });
+    changed =
+        end_step_d<D>([&](auto& part, std::size_t) { return done = blocks(part); }, kNothingBefore);
   } else {
     auto none = [](std::size_t, std::size_t) {};
     next_contacts_.clear();
@@ -988,9 +987,7 @@ bool Scene::pipelined_step(Forces& f, std::vector<double>& hist_rate, ParticleUp
     neighbors_checked_ = true;
     return false;
   }
-  drift_bound_ = measure == Measure::velocity ? drift_after(m2, dt) : std::sqrt(m2);
-  drift_t_ = t;
-  drift_build_ = nl.builds();
+  set_drift_bound(measure == Measure::velocity ? drift_after(m2, dt) : std::sqrt(m2));
   ++rhs_evaluations_;
   std::swap(hist_rate, rate_next_);
   a.wall_gap = gap;
@@ -1028,20 +1025,14 @@ bool Scene::update_end_step(ParticleUpdate update, Forces& f, bool& changed) {
     return !nl.beyond_skin(state.t, *std::max_element(thread_part_.begin(), thread_part_.end()));
   };
   neighbors_checked_ = kinematics_current_ = true;
-  auto whole = [&](auto& part, std::size_t n_near) {
-    part(0, n_near);
-    return true;
-  };
-  changed = end_step_d<D>(whole, [&](int k) { return done = before(k); });
+  changed = end_step_d<D>(kAllEntries, [&](int k) { return done = before(k); });
   terms_in_ = false;
+  const double m2 = *std::max_element(thread_part_.begin(), thread_part_.end());
   if (done) {
-    drift_bound_ = std::sqrt(*std::max_element(thread_part_.begin(), thread_part_.end()));
-    drift_t_ = state.t;
-    drift_build_ = nl.builds();
+    set_drift_bound(std::sqrt(m2));
     return true;
   }
   neighbors_checked_ = kinematics_current_ = false;
-  const double m2 = *std::max_element(thread_part_.begin(), thread_part_.end());
   ensure_neighbors(state, &m2);
   neighbors_checked_ = true;
   return false;
@@ -1072,8 +1063,7 @@ bool Scene::end_step_and_compute(Forces& f, std::vector<double>& hist_rate, doub
         neighbors_checked_ = false;
         return changed;
       }
-    } else if (update.call && !fused && threads_for(state.size()) > 1 && profile_->contact() &&
-               pipelined()) {
+    } else if (update.call && threads_for(state.size()) > 1 && profile_->contact() && pipelined()) {
       const bool done = dim_ == 3 ? update_end_step<3>(update, f, changed)
                                   : update_end_step<2>(update, f, changed);
       if (done) {

@@ -338,6 +338,12 @@ class Scene {
   mutable std::uint64_t drift_build_ = ~std::uint64_t{0};
   // The largest coordinate (absolute) at the list's build, for the rounding.
   mutable double build_extent_ = 0;
+  // drift_bound_ set to bound, for the state now and the list as it is.
+  void set_drift_bound(double bound) const {
+    drift_bound_ = bound;
+    drift_t_ = state.t;
+    drift_build_ = neighbor_builds();
+  }
   // Whether drift_bound_ holds for the state before a step of dt to now.
   bool drift_holds(double dt) const {
     return drift_build_ == neighbor_builds() && drift_t_ == state.t - dt;
